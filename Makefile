@@ -17,7 +17,7 @@ SHEAR_CELL = yade_scripts/shear_cell.py
 .PHONY: help deps test test-all demo fig6 bench-contact batch quick-cell fig10 sim-fig10 \
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
-        sim-fig13 table3 claims campaign-status
+        sim-fig13 table3 stress-collapse claims campaign-status
 
 ## help: list the targets
 help:
@@ -116,6 +116,11 @@ sim-fig11 sim-fig12 sim-fig13:
 ##         from results/fig13.csv
 table3:
 	$(PYTHON) -m postprocess.table3
+
+## stress-collapse: residuals of the three forms of Table 3 with every normal stress pooled,
+##         and the power law per stress, from results/fig11.csv and fig13.csv
+stress-collapse:
+	$(PYTHON) -m postprocess.stress_collapse
 
 ## claims: results/claims.md, the paper's claims checked against results/fig11-13.csv
 claims:

@@ -1,0 +1,135 @@
+"""Which form of the law collapses runs taken at several normal stresses: the residuals.
+
+The paper's law mu = A I^-B (Eqs 24-25) is an apparent viscosity against I alone. For a
+material whose friction tau / sigma depends on I only, mu = tau / gamma_dot = (tau / sigma)
+d sqrt(rho sigma) / I grows as sqrt(sigma) at fixed I, so one power law cannot hold at two
+normal stresses; the friction form tau / sigma = mu(I) (with a cohesion c / sigma for wet
+material) can. This module fits each saturation's runs, all normal stresses pooled, in the
+three forms of Table 3 and writes each run's log residual log(observed / fitted) per form
+(``results/stress_collapse.csv``), the power law fitted at each normal stress alone
+(``results/power_law_by_stress.csv``: A grows as sigma^(1/2) when the friction form holds),
+and a figure of the residuals against I, one marker per normal stress
+(``figures/stress_collapse.png``).
+
+Reads ``results/fig11.csv`` and ``results/fig13.csv`` (each run once).
+
+    /usr/bin/python3 -m postprocess.stress_collapse
+"""
+from __future__ import annotations
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from postprocess.fits import cohesive_friction_law, fit_power_law, friction_law  # noqa: E402
+from postprocess.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
+from postprocess.rheometer_plots import save  # noqa: E402
+from postprocess.table3 import fit_saturation  # noqa: E402
+
+RESULTS = ROOT / "results"
+FORMS = ("power", "friction", "cohesive")
+"""Table 3's forms: mu = A I^-B; tau / sigma = mu(I); tau / sigma = mu(I) + c / sigma."""
+
+
+def residuals(group: pd.DataFrame) -> pd.DataFrame:
+    """One saturation's runs with ``residual_<form>`` = log(observed / fitted) for each form
+    the runs allow (NaN for the others); the fits pool every normal stress."""
+    fit = fit_saturation(group)
+    inertia, stress = group.inertia_number.to_numpy(), group.normal_stress_Pa.to_numpy()
+    out = group.copy()
+    out["residual_power"] = np.log(group.apparent_viscosity_Pa_s / (fit["A"] * inertia ** -fit["B"]))
+    predicted = {}
+    if "friction_mu_s" in fit:
+        predicted["friction"] = friction_law(
+            inertia, fit["friction_mu_s"], fit["friction_mu_2"], fit["friction_I0"])
+    if "cohesive_mu_s" in fit:
+        predicted["cohesive"] = cohesive_friction_law(
+            (inertia, stress), fit["cohesive_mu_s"], fit["cohesive_mu_2"], fit["cohesive_I0"],
+            fit["cohesive_cohesion"])
+    for form in FORMS[1:]:
+        out[f"residual_{form}"] = (np.log(group.friction_coefficient / predicted[form])
+                                   if form in predicted else np.nan)
+    return out
+
+
+def power_law_by_stress(runs: pd.DataFrame) -> pd.DataFrame:
+    """Eq. 25 fitted at each (saturation, normal stress) with three or more runs, and A over the
+    A at the lowest stress beside sqrt(sigma / sigma_lowest), its value if mu(I) held alone."""
+    rows = []
+    for S, at_S in runs.groupby("saturation"):
+        for sigma, group in at_S.groupby("normal_stress_Pa"):
+            if len(group) >= 3:
+                fit = fit_power_law(group.inertia_number, group.apparent_viscosity_Pa_s,
+                                    group.apparent_viscosity_stderr_Pa_s)
+                rows.append({"saturation": S, "normal_stress_Pa": sigma, **fit.to_dict()})
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table
+    table = table.sort_values(["saturation", "normal_stress_Pa"], ignore_index=True)
+    lowest = table.groupby("saturation")[["normal_stress_Pa", "A"]].transform("first")
+    table["A_ratio_to_lowest_stress"] = table.A / lowest.A
+    table["sqrt_stress_ratio"] = np.sqrt(table.normal_stress_Pa / lowest.normal_stress_Pa)
+    return table
+
+
+def collapse(runs: pd.DataFrame) -> pd.DataFrame:
+    """Per-run residuals of every saturation with three or more runs."""
+    parts = [residuals(group) for _, group in runs.groupby("saturation") if len(group) >= 3]
+    return pd.concat(parts) if parts else pd.DataFrame()
+
+
+def rms_by_form(frame: pd.DataFrame) -> pd.DataFrame:
+    """RMS log residual per saturation and form: the smaller, the better the collapse."""
+    cols = [f"residual_{f}" for f in FORMS]
+    return frame.groupby("saturation")[cols].apply(lambda g: np.sqrt((g ** 2).mean()))
+
+
+def plot(frame: pd.DataFrame) -> None:
+    saturations = sorted(frame.saturation.unique())
+    fig, axes = plt.subplots(len(FORMS), len(saturations), sharex=True, sharey="row",
+                             figsize=(2.8 * len(saturations) + 1, 7.5), squeeze=False,
+                             constrained_layout=True)
+    markers = dict(zip(sorted(frame.normal_stress_Pa.unique()), "osD^v"))
+    for col, S in enumerate(saturations):
+        at = frame[frame.saturation == S]
+        for row, form in enumerate(FORMS):
+            ax = axes[row, col]
+            ax.axhline(0, color="0.6", lw=0.8)
+            for sigma, group in at.groupby("normal_stress_Pa"):
+                ax.plot(group.inertia_number, group[f"residual_{form}"], markers[sigma], ls="",
+                        label=f"{sigma / 1e3:g} kPa")
+            ax.set_xscale("log")
+            if row == 0:
+                ax.set_title(f"S = {100 * S:g} %")
+            if col == 0:
+                ax.set_ylabel(f"log residual, {form}")
+            if row == len(FORMS) - 1:
+                ax.set_xlabel("inertia number I")
+    axes[0, 0].legend(fontsize=7, title="sigma", title_fontsize=7)
+    save(fig, ROOT / "figures" / "stress_collapse")
+
+
+def load_runs() -> pd.DataFrame:
+    frames = [read_result(RESULTS / name) for name in ("fig11.csv", "fig13.csv")
+              if (RESULTS / name).exists()]
+    if not frames:
+        raise SystemExit("results/fig11.csv and fig13.csv do not exist yet: run "
+                         "`python -m postprocess.fig13 --collect` after the campaign's runs")
+    return pd.concat(frames).drop_duplicates("run_id")
+
+
+def main(argv=None) -> None:
+    runs = load_runs()
+    frame = collapse(runs)
+    source = {"source": "results/fig11.csv, results/fig13.csv"}
+    write_with_provenance(frame, RESULTS / "stress_collapse.csv", source)
+    write_with_provenance(power_law_by_stress(runs), RESULTS / "power_law_by_stress.csv", source)
+    plot(frame)
+    print("RMS log residual per saturation (all normal stresses pooled):")
+    print(rms_by_form(frame).to_string(float_format="%.3f"))
+
+
+if __name__ == "__main__":
+    main()
