@@ -3,7 +3,7 @@ and an estimate of the wall time still needed.
 
 Reads ``yade_scripts/tables/*.table`` and the run folders (``summary.json`` for a finished row,
 a checkpoint and ``timeseries.csv`` for a started one); runs nothing. A row shared by two tables
-is counted in both.
+is counted in both, and once in the last row, the whole campaign.
 
 The estimate for a row not finished is (steps still needed) x (wall time per step), where
 
@@ -90,15 +90,18 @@ def finished_runs(runs: Path) -> pd.DataFrame:
         return pd.DataFrame()
 
 
-def status(runs: Path) -> pd.DataFrame:
+def status(runs: Path, tables_dir: Path = TABLES) -> pd.DataFrame:
+    """One row per table, and a last row ``all (unique runs)`` that counts a shared row once."""
     done_runs = finished_runs(runs)
     model = CostModel(done_runs, runs)
     wall_of = dict(zip(done_runs.run_id, done_runs.wall_time_s)) if not done_runs.empty else {}
+    tables = {table.stem: read_table(table) for table in sorted(tables_dir.glob("*.table"))}
+    unique = {p.identifier(): p for params in tables.values() for p in params}
+    tables["all (unique runs)"] = list(unique.values())
     rows = []
-    for table in sorted(TABLES.glob("*.table")):
+    for name, params in tables.items():
         done = started = unknown = 0
         wall = left = 0.0
-        params = read_table(table)
         for p in params:
             folder = runs / p.identifier()
             if p.identifier() in wall_of:
@@ -111,7 +114,7 @@ def status(runs: Path) -> pd.DataFrame:
                 unknown += 1
             else:
                 left += cost
-        rows.append({"table": table.stem, "rows": len(params), "done": done, "started": started,
+        rows.append({"table": name, "rows": len(params), "done": done, "started": started,
                      "to_do": len(params) - done - started, "wall_time_done_h": wall / 3600,
                      "estimate_to_do_h": left / 3600, "unknown_rows": unknown})
     return pd.DataFrame(rows)

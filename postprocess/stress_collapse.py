@@ -97,6 +97,9 @@ def plot(frame: pd.DataFrame) -> None:
         for row, form in enumerate(FORMS):
             ax = axes[row, col]
             ax.axhline(0, color="0.6", lw=0.8)
+            if at[f"residual_{form}"].isna().all():
+                ax.text(0.5, 0.5, "too few runs\nor stresses", transform=ax.transAxes,
+                        ha="center", va="center", color="0.5")
             for sigma, group in at.groupby("normal_stress_Pa"):
                 ax.plot(group.inertia_number, group[f"residual_{form}"], markers[sigma], ls="",
                         label=f"{sigma / 1e3:g} kPa")

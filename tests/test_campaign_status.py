@@ -6,7 +6,7 @@ import math
 import pandas as pd
 import pytest
 
-from postprocess.campaign_status import CostModel, finished_runs
+from postprocess.campaign_status import CostModel, finished_runs, status
 from yade_scripts.run_params import RunParams
 
 DT = 5.85e-6
@@ -58,3 +58,18 @@ def test_no_estimate_without_a_finished_run_of_that_size_and_wetness(tmp_path):
     assert math.isnan(model.remaining_s(RunParams(inertia_number=0.01, saturation=0.1)))
     assert math.isnan(model.remaining_s(RunParams(inertia_number=0.01, n_z=5)))
     assert math.isnan(model.remaining_s(RunParams(cell="periodic", inertia_number=0.01)))
+
+
+def test_a_row_two_tables_share_counts_once_in_the_whole_campaign(tmp_path):
+    runs, tables = tmp_path / "runs", tmp_path / "tables"
+    tables.mkdir()
+    header = "description inertia_number\n"
+    (tables / "a.table").write_text(header + "I0.01 0.01\nI0.02 0.02\n")
+    (tables / "b.table").write_text(header + "I0.01 0.01\n")
+    finished(runs, RunParams(inertia_number=0.01), steps=1000, wall=100.0, strain=5.0)
+    frame = status(runs, tables).set_index("table")
+    assert frame.loc["a", "done"] == frame.loc["b", "done"] == 1
+    whole = frame.loc["all (unique runs)"]
+    assert (whole.rows, whole.done, whole.to_do) == (2, 1, 1)
+    assert whole.wall_time_done_h == pytest.approx(100.0 / 3600)
+    assert whole.estimate_to_do_h == pytest.approx(frame.loc["a", "estimate_to_do_h"])
