@@ -14,7 +14,7 @@ COLUMNS = ["run_id", "saturation", "regime", "normal_stress_Pa", "inertia_number
            "shear_rate_1_s", "bulk_shear_rate_1_s", "shear_stress_Pa", "shear_stress_stderr_Pa",
            "friction_coefficient", "friction_coefficient_stderr", "apparent_viscosity_Pa_s",
            "apparent_viscosity_stderr_Pa_s", "packing_fraction", "coordination_number",
-           "bridges", "strain", "converged", "wall_time_s", "git_commit"]
+           "bridges", "profile_nonlinearity", "strain", "converged", "wall_time_s", "git_commit"]
 
 
 def paper_runs(runs: Path) -> pd.DataFrame:

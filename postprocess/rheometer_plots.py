@@ -13,9 +13,21 @@ from isph_fenicsx.rheology import PAPER_POWER_LAWS  # noqa: E402
 from postprocess.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
 
 
+UNCONVERGED = "open: not converged (strain limit)"
+
+
 def errorbar_series(ax, frame, x, y, err, label, **style):
+    """Runs with error bars; those that reached the strain limit unconverged (``converged`` is
+    False) are drawn hollow, with one legend entry per axis saying so."""
     frame = frame.sort_values(x)
-    ax.errorbar(frame[x], frame[y], yerr=frame[err], capsize=3, label=label, **style)
+    line = ax.errorbar(frame[x], frame[y], yerr=frame[err], capsize=3, label=label, **style)
+    if "converged" not in frame:
+        return
+    open_runs = frame[~frame.converged.astype(bool)]
+    if len(open_runs):
+        first = UNCONVERGED not in ax.get_legend_handles_labels()[1]
+        ax.plot(open_runs[x], open_runs[y], ls="", marker=style.get("marker", "o"), mfc="white",
+                color=line[0].get_color(), zorder=5, label=UNCONVERGED if first else None)
 
 
 def paper_law(ax, key, inertia, x_of_inertia=lambda i: i, label=None, **style):
