@@ -75,6 +75,10 @@ def dry_viscosity_rises_with_stress(runs: pd.DataFrame) -> Claim:
     return Claim(text, _verdict(ok), "; ".join(lines) + " (Pa s)")
 
 
+def _at(sigma: float) -> str:
+    return f" (sigma = {sigma / 1e3:g} kPa)"
+
+
 def _pivot(runs: pd.DataFrame, sigma: float) -> pd.DataFrame:
     at = runs[np.isclose(runs.normal_stress_Pa, sigma)]
     return at.set_index(["inertia_number", "saturation"])[[MU, ERR]]
@@ -90,7 +94,7 @@ def _with_dry(runs: pd.DataFrame, sigma: float, wet):
 
 
 def wet_above_dry_and_rising(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
-    text = "below S_crit, wet viscosity exceeds dry and rises with S"
+    text = f"below S_crit, wet viscosity exceeds dry and rises with S{_at(sigma)}"
     lines, ok, checked = [], True, 0
     for inertia, dry, wet in _with_dry(runs, sigma, lambda S: (S > 0) & (S < S_CRIT)):
         checked += 1
@@ -106,7 +110,7 @@ def wet_above_dry_and_rising(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim
 
 
 def saturated_below_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
-    text = "above S_crit, viscosity drops below the dry one"
+    text = f"above S_crit, viscosity drops below the dry one{_at(sigma)}"
     lines, ok, checked = [], True, 0
     for inertia, dry, saturated in _with_dry(runs, sigma, lambda S: S >= S_CRIT):
         for s, row in saturated.iterrows():
@@ -120,19 +124,23 @@ def saturated_below_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
 
 
 def spread_shrinks_with_inertia(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
-    text = "the difference between saturations shrinks as I grows"
-    table = _pivot(runs, sigma)
-    spreads = []
-    for inertia, group in table.groupby(level=0):
-        if len(group) >= 2:
-            mu = group[MU]
-            spreads.append((inertia, float((mu.max() - mu.min()) / mu.mean())))
-    if len(spreads) < 2:
-        return Claim(text, "not checked", "fewer than two inertia numbers with two saturations")
+    """The spread of each I is taken over the saturations run at every such I, so that an I
+    with more saturations (Fig. 12's) is compared like with like."""
+    text = f"the difference between saturations shrinks as I grows{_at(sigma)}"
+    by_inertia = {i: g.droplevel(0)[MU] for i, g in _pivot(runs, sigma).groupby(level=0)
+                  if len(g) >= 2}
+    common = sorted(set.intersection(*(set(mu.index) for mu in by_inertia.values()))
+                    if by_inertia else ())
+    if len(by_inertia) < 2 or len(common) < 2:
+        return Claim(text, "not checked",
+                     "fewer than two inertia numbers with two saturations in common")
+    spreads = [(i, float((mu[common].max() - mu[common].min()) / mu[common].mean()))
+               for i, mu in by_inertia.items()]
     values = [s for _, s in spreads]
     shrinking = all(b < a for a, b in zip(values[:-1], values[1:]))
-    return Claim(text, _verdict(shrinking), "relative spread (max - min) / mean: " + ", ".join(
-        f"{v:.3g} at I = {i:g}" for i, v in spreads))
+    return Claim(text, _verdict(shrinking), "relative spread (max - min) / mean over S = "
+                 + ", ".join(f"{100 * s:g}" for s in common) + " %: "
+                 + ", ".join(f"{v:.3g} at I = {i:g}" for i, v in spreads))
 
 
 def markdown(claims: list[Claim], title: str) -> str:

@@ -50,3 +50,11 @@ def test_viscosity_rising_with_stress_is_compared_at_equal_shear_rate():
     assert claim.verdict == "holds" and "4 kPa" in claim.evidence
     flipped = pd.DataFrame(rows).assign(normal_stress_Pa=lambda f: 5000.0 - f.normal_stress_Pa)
     assert claims.dry_viscosity_rises_with_stress(flipped).verdict == "does not hold"
+
+
+def test_spread_compares_the_saturations_every_inertia_number_has():
+    # an extra saturation at I = 0.01 alone must not widen that I's spread
+    extra = pd.concat([PAPER_LIKE, frame([(0.05, 0.01, 400, 1)])])
+    claim = claims.spread_shrinks_with_inertia(extra)
+    assert claim.verdict == "holds" and "S = 0, 10, 20, 50 %" in claim.evidence
+    assert claims.spread_shrinks_with_inertia(extra, sigma=10000.0).verdict == "not checked"
