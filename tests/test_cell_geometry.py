@@ -4,6 +4,7 @@ import math
 
 import pytest
 
+from capillary_law.materials import MATERIALS_DIR
 from yade_scripts.cell_geometry import CellGeometry
 from yade_scripts.run_params import RunParams, RunParamsError
 
@@ -64,3 +65,25 @@ def test_run_id_names_the_physics():
     p = RunParams(saturation=0.1, inertia_number=8e-3, n_z=5)
     assert p.identifier() == "walls_case2_nz5_S0.1_sig1000_I0.008_seed1"
     assert RunParams(inertia_number=1e-3, run_id="mine").identifier() == "mine"
+
+
+def test_runs_of_other_physics_get_other_folders(tmp_path):
+    coarse = tmp_path / "coarse.toml"
+    coarse.write_text((MATERIALS_DIR / "table1_sand.toml").read_text())
+    base = RunParams(inertia_number=0.01)
+    assert base.identifier() == "walls_case2_nz1_S0_sig1000_I0.01_seed1"
+    others = [RunParams(inertia_number=0.01, gravity=False),
+              RunParams(inertia_number=0.01, dt_safety=0.5),
+              RunParams(inertia_number=0.01, strain_limit=20.0),
+              RunParams(inertia_number=0.01, target_rel_error=0.02),
+              RunParams(inertia_number=0.01, material=str(coarse))]
+    names = {p.identifier() for p in others}
+    assert len(names) == len(others) and base.identifier() not in names
+    assert others[0].identifier().endswith("_nogravity")
+    assert others[1].identifier().endswith("_dt0.5")
+    assert others[4].identifier().endswith("_seed1_coarse")
+    # where it is written and when it pauses do not change the result
+    assert RunParams(inertia_number=0.01, out_dir="elsewhere", max_wall_time_s=60.0).identifier() \
+        == base.identifier()
+    assert others[0].differences(base.to_dict()) == ["gravity = True (now False)"]
+    assert base.differences({**base.to_dict(), "out_dir": "x", "time_step_s": 1e-6}) == []

@@ -116,3 +116,13 @@ def test_a_run_folder_held_by_a_live_process_is_skipped(tmp_path):
     (run_dir / "lock").write_text("999999999")  # a dead one: the lock is taken over
     assert shear_cell.run(p, quiet=True)["n_particles"] == 300
     assert not (run_dir / "lock").exists()
+
+
+def test_a_folder_that_holds_other_physics_is_refused_before_anything_is_written(tmp_path):
+    held = quick(tmp_path, run_id="shared")
+    run_dir = tmp_path / "shared"
+    run_dir.mkdir(parents=True)
+    (run_dir / "params.json").write_text(json.dumps({**held.to_dict(), "gravity": False}))
+    with pytest.raises(RunParamsError, match="gravity = False"):
+        shear_cell.run(held, quiet=True)
+    assert sorted(p.name for p in run_dir.iterdir()) == ["params.json"]

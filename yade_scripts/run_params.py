@@ -156,15 +156,36 @@ class RunParams:
         return self.shear_rate() * self.geometry.height_y
 
     def identifier(self) -> str:
-        """The run folder name: the run_id if given, else one built from the parameters."""
+        """The run folder name: the run_id if given, else one built from the parameters, with a
+        tag for each result-changing parameter that is not at its default (``_nogravity``,
+        ``_dt0.5``, ...), so that two runs of different physics never share a folder."""
         if self.run_id:
             return self.run_id
         drive = (f"I{self.inertia_number:.3g}" if self.inertia_number > 0
                  else f"V{self.wall_speed_m_s:.4g}")
         shape = (f"case{self.case}_nz{self.n_z}" if self.cell == "walls"
                  else f"N{self.n_grains}_{self.packing}")
+        tags = "".join(f"_{tag}{getattr(self, name):g}" for name, tag in NUMBER_TAGS.items()
+                       if getattr(self, name) != DEFAULTS[name])
+        tags += "" if self.gravity else "_nogravity"
+        tags += "" if self.material == DEFAULTS["material"] else f"_{Path(self.material).stem}"
         return (f"{self.cell}_{shape}_S{self.saturation:.3g}_"
-                f"sig{self.normal_stress_Pa:.4g}_{drive}_seed{self.seed}")
+                f"sig{self.normal_stress_Pa:.4g}_{drive}_seed{self.seed}{tags}")
+
+    def differences(self, recorded: dict) -> list[str]:
+        """``name = recorded value (now value)`` for each parameter that changes the result and
+        differs from ``recorded`` (a run folder's params.json); keys absent there are skipped."""
+        return [f"{name} = {recorded[name]!r} (now {getattr(self, name)!r})"
+                for name in DEFAULTS if name not in NOT_PHYSICS and name in recorded
+                and recorded[name] != getattr(self, name)]
+
+
+DEFAULTS = {f.name: f.default for f in fields(RunParams)}
+NOT_PHYSICS = ("max_wall_time_s", "out_dir", "run_id")
+"""Parameters that do not change a run's result: where it is written and when it pauses."""
+NUMBER_TAGS = {"dt_safety": "dt", "strain_limit": "strain", "min_strain": "minstrain",
+               "target_rel_error": "err"}
+"""Numeric parameters left out of the run id at their defaults, and their tags otherwise."""
 
 
 def read_table(path: Path) -> list[RunParams]:

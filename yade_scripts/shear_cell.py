@@ -112,6 +112,7 @@ def run(params: RunParams, quiet: bool = False) -> dict:
     """Run (or resume, or skip if done or held by another process) one run; return its summary."""
     # absolute: loading a checkpoint changes the working directory (capillary tables)
     run_dir = (Path(params.out_dir) / params.identifier()).resolve()
+    check_folder_holds(params, run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     with run_lock(run_dir) as owned:
         if not owned:
@@ -124,6 +125,17 @@ def run(params: RunParams, quiet: bool = False) -> dict:
                 print(f"{run_dir}: done already, skipped")
             return json.loads(summary_path.read_text())
         return _run_locked(params, run_dir, quiet)
+
+
+def check_folder_holds(params: RunParams, run_dir: Path) -> None:
+    """Refuse a run folder whose params.json records other physics (a reused run_id): its
+    summary or checkpoint is not this run's. Raises before anything is written."""
+    recorded = run_dir / "params.json"
+    if recorded.exists():
+        differences = params.differences(json.loads(recorded.read_text()))
+        if differences:
+            raise RunParamsError(f"{run_dir} holds a run with other parameters: "
+                                 f"{'; '.join(differences)}; give another run_id or out_dir")
 
 
 @contextmanager
