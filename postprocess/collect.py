@@ -18,7 +18,11 @@ import pandas as pd
 
 from postprocess.provenance import ROOT, write_with_provenance
 from postprocess.steady_state import mean_profile, profile_nonlinearity
-from yade_scripts.run_params import RunParams
+from yade_scripts.run_params import DEFAULTS
+
+STANDARD_SETTINGS = {name: DEFAULTS[name] for name in (
+    "seed", "dt_safety", "gravity", "material", "strain_limit", "min_strain", "target_rel_error")}
+"""The settings every run of the figures shares; a run records them in its provenance."""
 
 
 def load_summaries(runs_dir: Path) -> pd.DataFrame:
@@ -29,7 +33,9 @@ def load_summaries(runs_dir: Path) -> pd.DataFrame:
         summary["git_commit"] = prov.get("git_commit")
         summary["yade_version"] = prov.get("yade_version")
         summary["date_utc"] = prov.get("date_utc")
-        summary["dt_safety"] = prov.get("parameters", {}).get("dt_safety")
+        parameters = prov.get("parameters", {})
+        for name in STANDARD_SETTINGS:
+            summary.setdefault(name, parameters.get(name))
         summary["profile_nonlinearity"] = steady_profile_nonlinearity(path.parent, summary)
         rows.append(summary)
     if not rows:
@@ -46,9 +52,10 @@ def steady_profile_nonlinearity(run_dir: Path, summary: dict) -> float:
 
 
 def campaign_runs(frame: pd.DataFrame) -> pd.DataFrame:
-    """The runs of the campaign's standard settings: seed 1 and the default time step (the seed
-    and time-step checks are kept out of the figures; BENCHMARKS.md reports them)."""
-    return select(frame, seed=1, dt_safety=RunParams.dt_safety)
+    """The runs of the campaign's standard settings (``STANDARD_SETTINGS``: seed 1, the default
+    time step, gravity, material and stopping rule); the seed and time-step checks and
+    diagnostic runs (without gravity, say) are kept out of the figures."""
+    return select(frame, **STANDARD_SETTINGS)
 
 
 def select(frame: pd.DataFrame, **equal) -> pd.DataFrame:
