@@ -17,7 +17,7 @@ SHEAR_CELL = yade_scripts/shear_cell.py
 .PHONY: help deps test test-all demo fig6 bench-contact batch quick-cell fig10 sim-fig10 \
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
-        sim-fig13 table3 stress-collapse claims campaign-status
+        sim-fig13 table3 stress-collapse stiffness-check claims campaign-status
 
 ## help: list the targets
 help:
@@ -121,6 +121,11 @@ table3:
 ##         and the power law per stress, from results/fig11.csv and fig13.csv
 stress-collapse:
 	$(PYTHON) -m postprocess.stress_collapse
+
+## stiffness-check: results/stiffness_check.csv, gravity or grain stiffness behind the dry
+##         friction's fall with sigma (runs: make batch TABLE=yade_scripts/tables/stiffness_check.table)
+stiffness-check:
+	$(PYTHON) -m postprocess.stiffness_check
 
 ## claims: results/claims.md, the paper's claims checked against results/fig11-13.csv
 claims:
