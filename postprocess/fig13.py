@@ -1,8 +1,8 @@
 """Fig. 13: apparent viscosity against I per saturation, one panel per normal stress.
 
 The paper's Table 3 laws (and Eq. 24 for the dry runs) are drawn beside the runs. ``--collect``
-rebuilds ``results/fig13.csv`` (runs at the saturations of Table 3 and the dry and saturated
-ones, with the paper's law at their I and our ratio to it).
+rebuilds ``results/fig13.csv`` (runs at ``SATURATIONS``, with the paper's law at their I and our
+ratio to it).
 
     /usr/bin/python3 -m postprocess.fig13 [--collect] [--runs runs]
 """
@@ -12,20 +12,19 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from capillary_law.bridge import S_CRIT
 from postprocess.paper_geometry import paper_law_key, paper_runs, with_paper
 from postprocess.provenance import ROOT
 from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law, save
 
 CSV = ROOT / "results" / "fig13.csv"
-SATURATIONS = (0.0, 0.1, 0.2, 0.3)
-"""Table 3's pendular saturations and the dry state; every S >= S_crit is kept too."""
+SATURATIONS = (0.0, 0.1, 0.2, 0.3, 0.5)
+"""The dry state, Table 3's pendular saturations and the campaign's saturated one (every
+S >= S_crit is one law in our model, and the runs of Fig. 12 at 35-100 % are equal)."""
 
 
 def collect(runs) -> pd.DataFrame:
     frame = paper_runs(runs)
-    keep = np.isin(frame.saturation.round(6), SATURATIONS) | (frame.saturation >= S_CRIT)
-    return with_paper(frame[keep])
+    return with_paper(frame[np.isin(frame.saturation.round(6), SATURATIONS)])
 
 
 def plot(frame: pd.DataFrame) -> None:
