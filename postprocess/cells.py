@@ -57,7 +57,7 @@ def friction_fits(periodic: pd.DataFrame) -> pd.DataFrame:
 
 
 def claims_table(periodic: pd.DataFrame, walls: pd.DataFrame) -> str:
-    checks = (claims.wet_above_dry_and_rising, claims.saturated_below_dry,
+    checks = (claims.wet_above_dry, claims.wet_rises_with_saturation, claims.saturated_below_dry,
               claims.spread_shrinks_with_inertia)
     parts = []
     for name, frame in (("wall-free periodic cell", periodic), ("wall-driven cell", walls)):

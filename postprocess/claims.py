@@ -84,29 +84,46 @@ def _pivot(runs: pd.DataFrame, sigma: float) -> pd.DataFrame:
     return at.set_index(["inertia_number", "saturation"])[[MU, ERR]]
 
 
-def _with_dry(runs: pd.DataFrame, sigma: float, wet):
-    """(I, dry run, selected wet runs) for each I that has a dry run and wet runs ``wet(S)``."""
+def _with_dry(runs: pd.DataFrame, sigma: float, wet, min_wet: int = 1):
+    """(I, dry run, selected wet runs) for each I that has a dry run and at least ``min_wet``
+    wet runs ``wet(S)``."""
     for inertia, group in _pivot(runs, sigma).groupby(level=0):
         group = group.droplevel(0).sort_index()
         chosen = group[wet(group.index)]
-        if 0.0 in group.index and not chosen.empty:
+        if 0.0 in group.index and len(chosen) >= min_wet:
             yield inertia, group.loc[0.0], chosen
 
 
-def wet_above_dry_and_rising(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
-    text = f"below S_crit, wet viscosity exceeds dry and rises with S{_at(sigma)}"
-    lines, ok, checked = [], True, 0
-    for inertia, dry, wet in _with_dry(runs, sigma, lambda S: (S > 0) & (S < S_CRIT)):
+def _pendular(runs: pd.DataFrame, sigma: float, text: str, breaking, min_wet: int) -> Claim:
+    """Check the claim at every I with a dry run and ``min_wet`` or more pendular runs;
+    ``breaking(dry, wet)`` lists the saturations that break it. The evidence lists every run."""
+    lines, broken, checked = [], [], 0
+    for inertia, dry, wet in _with_dry(runs, sigma, lambda S: (S > 0) & (S < S_CRIT), min_wet):
         checked += 1
-        above = all(_greater(row, dry) for _, row in wet.iterrows())
-        rising = all(_greater(b, a) for (_, a), (_, b) in zip(wet.iloc[:-1].iterrows(),
-                                                              wet.iloc[1:].iterrows()))
-        ok &= above and rising
+        broken += [f"S = {100 * s:g} % at I = {inertia:g}" for s in breaking(dry, wet)]
         lines.append(f"I = {inertia:g}: dry {_fmt(dry[MU], dry[ERR])}; " + ", ".join(
             f"S = {100 * s:g} %: {_fmt(r[MU], r[ERR])}" for s, r in wet.iterrows()))
     if not checked:
-        return Claim(text, "not checked", "no inertia number with dry and pendular runs")
-    return Claim(text, _verdict(ok), "; ".join(lines) + " (Pa s)")
+        return Claim(text, "not checked",
+                     f"no inertia number with a dry run and {min_wet} or more pendular runs")
+    verdict = _verdict(not broken)
+    tail = f" (Pa s). Broken by: {', '.join(broken)}" if broken else " (Pa s)"
+    return Claim(text, verdict, "; ".join(lines) + tail)
+
+
+def wet_above_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
+    return _pendular(runs, sigma, f"below S_crit, wet viscosity exceeds dry{_at(sigma)}",
+                     lambda dry, wet: [s for s, row in wet.iterrows() if not _greater(row, dry)],
+                     min_wet=1)
+
+
+def wet_rises_with_saturation(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
+    """Each pendular S against the next one up: a run not above its lower neighbour breaks it."""
+    return _pendular(runs, sigma, f"below S_crit, wet viscosity rises with S{_at(sigma)}",
+                     lambda dry, wet: [s for (_, a), (s, b) in zip(wet.iloc[:-1].iterrows(),
+                                                                   wet.iloc[1:].iterrows())
+                                       if not _greater(b, a)],
+                     min_wet=2)
 
 
 def saturated_below_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:

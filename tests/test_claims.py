@@ -16,23 +16,28 @@ PAPER_LIKE = frame([(0.0, 0.01, 40, 1), (0.1, 0.01, 60, 1), (0.2, 0.01, 80, 1), 
 
 def test_paper_like_data_satisfies_the_claims():
     assert claims.dry_viscosity_falls_with_rate(PAPER_LIKE).verdict == "holds"
-    assert claims.wet_above_dry_and_rising(PAPER_LIKE).verdict == "holds"
+    assert claims.wet_above_dry(PAPER_LIKE).verdict == "holds"
+    assert claims.wet_rises_with_saturation(PAPER_LIKE).verdict == "holds"
     assert claims.saturated_below_dry(PAPER_LIKE).verdict == "holds"
     assert claims.spread_shrinks_with_inertia(PAPER_LIKE).verdict == "holds"
 
 
 def test_differences_within_errors_do_not_count():
     noisy = frame([(0.0, 0.01, 40, 5), (0.1, 0.01, 45, 5), (0.2, 0.01, 50, 5)])
-    assert claims.wet_above_dry_and_rising(noisy).verdict == "does not hold"
+    assert claims.wet_above_dry(noisy).verdict == "does not hold"
+    assert claims.wet_rises_with_saturation(noisy).verdict == "does not hold"
 
 
 def test_falling_wet_viscosity_breaks_the_claim():
     falling = frame([(0.0, 0.01, 40, 1), (0.1, 0.01, 80, 1), (0.2, 0.01, 60, 1)])
-    claim = claims.wet_above_dry_and_rising(falling)
-    assert claim.verdict == "does not hold" and "S = 20 %" in claim.evidence
+    assert claims.wet_above_dry(falling).verdict == "holds"
+    claim = claims.wet_rises_with_saturation(falling)
+    assert claim.verdict == "does not hold" and "Broken by: S = 20 % at I = 0.01" in claim.evidence
 
 
 def test_missing_runs_are_not_checked():
+    one_wet = frame([(0.0, 0.01, 40, 1), (0.1, 0.01, 60, 1)])
+    assert claims.wet_rises_with_saturation(one_wet).verdict == "not checked"
     assert claims.saturated_below_dry(frame([(0.0, 0.01, 40, 1)])).verdict == "not checked"
     text = claims.markdown([claims.saturated_below_dry(PAPER_LIKE)], "t")
     assert "| above S_crit" in text and "holds" in text
