@@ -13,13 +13,16 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+OUTPUT_DIRS = ("results", "figures", "runs")
+"""What the code writes: changes there do not make the code that wrote them dirty."""
 
 
 def git_state() -> dict:
     def git(*args):
         return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     commit = git("rev-parse", "HEAD") or "unknown"
-    dirty = bool(git("status", "--porcelain"))  # untracked code counts: it may have made the result
+    # untracked code counts (it may have made the result); outputs do not
+    dirty = bool(git("status", "--porcelain", "--", ".", *(f":!{d}" for d in OUTPUT_DIRS)))
     return {"git_commit": commit, "git_dirty": dirty}
 
 
