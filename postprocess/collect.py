@@ -18,11 +18,11 @@ import pandas as pd
 
 from postprocess.provenance import ROOT, write_with_provenance
 from postprocess.steady_state import mean_profile, profile_nonlinearity
-from yade_scripts.run_params import DEFAULTS
+from yade_scripts.run_params import DEFAULTS, OPTIONS
 
-STANDARD_SETTINGS = {name: DEFAULTS[name] for name in (
-    "seed", "dt_safety", "gravity", "material", "strain_limit", "min_strain", "target_rel_error")}
-"""The settings every run of the figures shares; a run records them in its provenance."""
+STANDARD_SETTINGS = {name: DEFAULTS[name] for name in ("seed", *OPTIONS)}
+"""The settings every run of the figures shares (seed 1 and every option at its default); a run
+records them in its provenance."""
 
 
 def load_summaries(runs_dir: Path) -> pd.DataFrame:

@@ -4,8 +4,8 @@ Collects the runs of ``yade_scripts/tables/stiffness_check.table`` into
 ``results/stiffness_check.csv``: per run its normal stress, gravity, material, the stiffness number
 kappa = (E / sigma)^(2/3) and the gravity number phi rho_p g L_y / sigma (the specimen's weight
 per unit area over sigma, with the run's packing fraction phi; 0 without gravity) beside the
-steady tau / sigma. Two runs with equal kappa and gravity number and equal tau / sigma say that these
-two numbers, not sigma itself, set the friction.
+steady tau / sigma. Two runs with equal kappa and gravity number and equal tau / sigma say that
+these two numbers, not sigma itself, set the friction.
 
     /usr/bin/python3 -m postprocess.stiffness_check
 """
@@ -42,7 +42,8 @@ def collect(runs=ROOT / "runs", table=TABLE) -> pd.DataFrame:
         run = summaries.loc[run_id]
         rows.append({"run_id": run_id, "normal_stress_Pa": params.normal_stress_Pa,
                      "gravity": params.gravity, "material": params.material,
-                     **dimensionless_numbers(params, run.packing_fraction), "inertia_number": params.inertia_number,
+                     **dimensionless_numbers(params, run.packing_fraction),
+                     "inertia_number": params.inertia_number,
                      "friction_coefficient": run.friction_coefficient,
                      "friction_coefficient_stderr": run.friction_coefficient_stderr,
                      "converged": run.converged, "packing_fraction": run.packing_fraction,

@@ -23,10 +23,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from postprocess.fits import cohesive_friction_law, fit_power_law, friction_law  # noqa: E402
+from postprocess.fits import fit_power_law  # noqa: E402
 from postprocess.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
 from postprocess.rheometer_plots import save  # noqa: E402
-from postprocess.table3 import fit_saturation  # noqa: E402
+from postprocess.table3 import fit_saturation, log_residuals  # noqa: E402
 
 RESULTS = ROOT / "results"
 FORMS = ("power", "friction", "cohesive")
@@ -36,22 +36,8 @@ FORMS = ("power", "friction", "cohesive")
 def residuals(group: pd.DataFrame) -> pd.DataFrame:
     """One saturation's runs with ``residual_<form>`` = log(observed / fitted) for each form
     the runs allow (NaN for the others); the fits pool every normal stress."""
-    fit = fit_saturation(group)
-    inertia, stress = group.inertia_number.to_numpy(), group.normal_stress_Pa.to_numpy()
-    out = group.copy()
-    out["residual_power"] = np.log(group.apparent_viscosity_Pa_s / (fit["A"] * inertia ** -fit["B"]))
-    predicted = {}
-    if "friction_mu_s" in fit:
-        predicted["friction"] = friction_law(
-            inertia, fit["friction_mu_s"], fit["friction_mu_2"], fit["friction_I0"])
-    if "cohesive_mu_s" in fit:
-        predicted["cohesive"] = cohesive_friction_law(
-            (inertia, stress), fit["cohesive_mu_s"], fit["cohesive_mu_2"], fit["cohesive_I0"],
-            fit["cohesive_cohesion"])
-    for form in FORMS[1:]:
-        out[f"residual_{form}"] = (np.log(group.friction_coefficient / predicted[form])
-                                   if form in predicted else np.nan)
-    return out
+    by_form = log_residuals(group, fit_saturation(group))
+    return group.assign(**{f"residual_{form}": by_form.get(form, np.nan) for form in FORMS})
 
 
 def power_law_by_stress(runs: pd.DataFrame) -> pd.DataFrame:

@@ -27,33 +27,43 @@ from postprocess.provenance import ROOT, provenance, read_result, write_with_pro
 RESULTS = ROOT / "results"
 
 
-def rms_log_residual(observed, predicted) -> float:
-    """RMS of log(observed / predicted): the same measure for every form (the log residual of
-    tau / sigma equals that of the viscosity of the same run)."""
-    return float(np.sqrt(np.mean(np.log(np.asarray(observed) / np.asarray(predicted)) ** 2)))
+def log_residuals(group: pd.DataFrame, row: dict) -> dict[str, np.ndarray]:
+    """log(observed / fitted) per run for each form ``row`` (``fit_saturation``'s) holds: the
+    power law on the viscosity, the friction forms on tau / sigma (the log residual of tau / sigma
+    equals that of the viscosity of the same run, so the forms compare on one measure)."""
+    inertia, stress = group.inertia_number.to_numpy(), group.normal_stress_Pa.to_numpy()
+    friction = group.friction_coefficient.to_numpy()
+    out = {"power": np.log(group.apparent_viscosity_Pa_s.to_numpy()
+                           / (row["A"] * inertia ** -row["B"]))}
+    if "friction_mu_s" in row:
+        out["friction"] = np.log(friction / friction_law(
+            inertia, row["friction_mu_s"], row["friction_mu_2"], row["friction_I0"]))
+    if "cohesive_mu_s" in row:
+        out["cohesive"] = np.log(friction / cohesive_friction_law(
+            (inertia, stress), row["cohesive_mu_s"], row["cohesive_mu_2"], row["cohesive_I0"],
+            row["cohesive_cohesion"]))
+    return out
 
 
 def fit_saturation(group: pd.DataFrame) -> dict:
+    """One saturation's runs fitted in every form they allow, with each form's RMS log residual
+    (the measure of which form collapses the runs of several normal stresses better)."""
     inertia = group.inertia_number.to_numpy()
     friction = group.friction_coefficient
     power = fit_power_law(inertia, group.apparent_viscosity_Pa_s,
                           group.apparent_viscosity_stderr_Pa_s)
     row = {"n_runs": len(group), "normal_stresses_Pa": " ".join(
         f"{s:g}" for s in sorted(group.normal_stress_Pa.unique())), **power.to_dict()}
-    row["rms_log_residual_power"] = rms_log_residual(
-        group.apparent_viscosity_Pa_s, power["A"] * inertia ** -power["B"])
     if len(group) >= 4:
         fric = fit_friction_law(inertia, friction, group.friction_coefficient_stderr)
         row.update({f"friction_{k}": v for k, v in fric.to_dict().items()})
-        row["rms_log_residual_friction"] = rms_log_residual(
-            friction, friction_law(inertia, *fric.values))
     stress = group.normal_stress_Pa.to_numpy()
     if len(group) >= 5 and np.unique(stress).size >= 2:
         cohesive = fit_cohesive_friction_law(inertia, stress, friction,
                                              group.friction_coefficient_stderr)
         row.update({f"cohesive_{k}": v for k, v in cohesive.to_dict().items()})
-        row["rms_log_residual_cohesive"] = rms_log_residual(
-            friction, cohesive_friction_law((inertia, stress), *cohesive.values))
+    for form, residual in log_residuals(group, row).items():
+        row[f"rms_log_residual_{form}"] = float(np.sqrt(np.mean(residual ** 2)))
     key = paper_law_key(float(group.saturation.iloc[0]))
     if key:
         row["paper_A"], row["paper_B"] = PAPER_POWER_LAWS[key]

@@ -186,6 +186,8 @@ NOT_PHYSICS = ("max_wall_time_s", "out_dir", "run_id")
 NUMBER_TAGS = {"dt_safety": "dt", "strain_limit": "strain", "min_strain": "minstrain",
                "target_rel_error": "err"}
 """Numeric parameters left out of the run id at their defaults, and their tags otherwise."""
+OPTIONS = (*NUMBER_TAGS, "gravity", "material")
+"""Every result-changing parameter the run id leaves out at its default (it tags the others)."""
 
 
 def read_table(path: Path) -> list[RunParams]:
