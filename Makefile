@@ -17,7 +17,8 @@ SHEAR_CELL = yade_scripts/shear_cell.py
 .PHONY: help deps test test-all demo fig6 bench-contact batch quick-cell fig10 sim-fig10 \
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
-        sim-fig13 table3 stress-collapse stiffness-check claims campaign-status
+        sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
+        sim-true3d
 
 ## help: list the targets
 help:
@@ -106,6 +107,15 @@ campaign-periodic:
 ## fig11, fig12, fig13: Figs 11-13 from results/fig1N.csv, seconds
 fig11 fig12 fig13:
 	$(PYTHON) -m postprocess.$@
+
+## true3d: the paper's n_z = 1 cell beside n_z = 5 (tau/sigma, viscosity, ratio, claims), from
+##         results/true3d.csv, seconds
+true3d:
+	$(PYTHON) -m postprocess.true3d
+
+## sim-true3d: run the true-3D table, then rebuild its CSVs, claims and figure
+sim-true3d: campaign-true3d
+	$(PYTHON) -m postprocess.true3d --collect
 
 ## sim-fig11, sim-fig12, sim-fig13: run a figure's campaign, then rebuild its CSV and figure
 sim-fig11 sim-fig12 sim-fig13:

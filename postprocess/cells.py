@@ -10,17 +10,15 @@ equal S and I, with their ratio; wall cell: Table 2 case 2, n_z = 1, sigma = 1 k
 """
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import pandas as pd
 
 from postprocess import claims
-from postprocess.collect import campaign_runs, load_summaries, select
+from postprocess.collect import campaign_runs, load_summaries, paired, select
 from postprocess.fits import fit_friction_law
 from postprocess.provenance import ROOT, write_with_provenance
-from postprocess.rheometer_plots import errorbar_series, save
+from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
 
 RESULTS = ROOT / "results"
 KEYS = ["saturation", "inertia_number"]
@@ -40,10 +38,8 @@ def both_cells(runs: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
 
 
 def comparison(periodic: pd.DataFrame, walls: pd.DataFrame) -> pd.DataFrame:
-    both = walls.merge(periodic, on=KEYS, suffixes=("_walls", "_periodic"))
-    for q in ("friction_coefficient", "apparent_viscosity_Pa_s"):
-        both[f"{q}_ratio_walls_to_periodic"] = both[f"{q}_walls"] / both[f"{q}_periodic"]
-    return both
+    return paired(walls, periodic, KEYS, ("walls", "periodic"),
+                  ("friction_coefficient", "apparent_viscosity_Pa_s"))
 
 
 def friction_fits(periodic: pd.DataFrame) -> pd.DataFrame:
@@ -57,45 +53,21 @@ def friction_fits(periodic: pd.DataFrame) -> pd.DataFrame:
 
 
 def claims_table(periodic: pd.DataFrame, walls: pd.DataFrame) -> str:
-    checks = (claims.wet_above_dry, claims.wet_rises_with_saturation, claims.saturated_below_dry,
-              claims.spread_shrinks_with_inertia)
-    parts = []
-    for name, frame in (("wall-free periodic cell", periodic), ("wall-driven cell", walls)):
-        parts.append(claims.markdown([check(frame) for check in checks],
-                                     f"The paper's claims in the {name} (sigma = 1 kPa)"))
-    return "\n".join(parts)
+    return "\n".join(claims.markdown([check(frame) for check in claims.WET_CLAIMS],
+                                     f"The paper's claims in the {name} (sigma = 1 kPa)")
+                     for name, frame in (("wall-free periodic cell", periodic),
+                                         ("wall-driven cell", walls)))
 
 
 def plot(periodic: pd.DataFrame, walls: pd.DataFrame) -> None:
-    fig, (fric, visc) = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    saturations = sorted(set(periodic.saturation) | set(walls.saturation))
-    for colour, S in zip(colours, saturations):
-        for frame, ls, marker, cell in ((periodic, "-", "o", "periodic"),
-                                        (walls, "--", "s", "walls")):
-            group = frame[frame.saturation == S]
-            if group.empty:
-                continue
-            label = f"S = {100 * S:g} %, {cell}"
-            errorbar_series(fric, group, "inertia_number", "friction_coefficient",
-                            "friction_coefficient_stderr", label, color=colour, ls=ls,
-                            marker=marker)
-            errorbar_series(visc, group, "inertia_number", "apparent_viscosity_Pa_s",
-                            "apparent_viscosity_stderr_Pa_s", label, color=colour, ls=ls,
-                            marker=marker)
-    fric.set(xscale="log", xlabel="inertia number I", ylabel="tau / sigma", ylim=(0, None),
-             title="friction coefficient (solid: wall-free, dashed: walls)")
-    visc.set(xscale="log", yscale="log", xlabel="inertia number I",
-             ylabel="apparent viscosity tau / gamma_dot (Pa s)", title="sigma = 1 kPa")
-    visc.legend(fontsize=7)
-    save(fig, ROOT / "figures" / "cells")
+    friction_and_viscosity([("periodic", periodic, "-", "o"), ("walls", walls, "--", "s")],
+                           ROOT / "figures" / "cells",
+                           "friction coefficient (solid: wall-free, dashed: walls)",
+                           "sigma = 1 kPa")
 
 
 def main(argv=None) -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--collect", action="store_true", help="rebuild the CSVs from the run folders")
-    p.add_argument("--runs", type=Path, default=ROOT / "runs")
-    args = p.parse_args(argv)
+    args = collect_arguments(argv, __doc__.splitlines()[0])
     if args.collect:
         periodic, walls = both_cells(args.runs)
         params = {"runs": str(args.runs), "sigma_Pa": 1000.0}

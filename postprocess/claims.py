@@ -160,6 +160,11 @@ def spread_shrinks_with_inertia(runs: pd.DataFrame, sigma: float = 1000.0) -> Cl
                  + ", ".join(f"{v:.3g} at I = {i:g}" for i, v in spreads))
 
 
+WET_CLAIMS = (wet_above_dry, wet_rises_with_saturation, saturated_below_dry,
+              spread_shrinks_with_inertia)
+"""The paper's claims on the wet runs at one normal stress, ``check(runs, sigma)``."""
+
+
 def markdown(claims: list[Claim], title: str) -> str:
     lines = [f"# {title}", "", "| claim | verdict | numbers |", "|---|---|---|"]
     lines += [f"| {c.text} | {c.verdict} | {c.evidence} |" for c in claims]

@@ -28,9 +28,7 @@ def main(argv=None) -> None:
     dry, wet = load("fig11"), load("fig12", "fig13")
     checks = [claims.dry_viscosity_falls_with_rate(dry), claims.dry_viscosity_rises_with_stress(dry)]
     for sigma in sorted(wet[wet.saturation > 0].normal_stress_Pa.unique()) or [1000.0]:
-        checks += [check(wet, sigma) for check in (
-            claims.wet_above_dry, claims.wet_rises_with_saturation, claims.saturated_below_dry,
-            claims.spread_shrinks_with_inertia)]
+        checks += [check(wet, sigma) for check in claims.WET_CLAIMS]
     text = claims.markdown(checks, "The paper's claims, checked against our runs (wall cell, "
                                    "Table 2 case 2, n_z = 1)")
     commit = git_state()["git_commit"]

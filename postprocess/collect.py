@@ -69,6 +69,17 @@ def select(frame: pd.DataFrame, **equal) -> pd.DataFrame:
     return frame[mask]
 
 
+def paired(a: pd.DataFrame, b: pd.DataFrame, keys: list[str], names: tuple[str, str],
+           quantities: tuple[str, ...]) -> pd.DataFrame:
+    """Runs of two cells at equal ``keys`` side by side (columns suffixed ``_<name>``), with the
+    ratio a / b of each of ``quantities`` in ``<quantity>_ratio_<name a>_to_<name b>``."""
+    first, second = names
+    both = a.merge(b, on=keys, suffixes=(f"_{first}", f"_{second}"))
+    for q in quantities:
+        both[f"{q}_ratio_{first}_to_{second}"] = both[f"{q}_{first}"] / both[f"{q}_{second}"]
+    return both
+
+
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=Path, default=ROOT / "runs")

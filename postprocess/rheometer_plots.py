@@ -30,6 +30,31 @@ def errorbar_series(ax, frame, x, y, err, label, **style):
                 color=line[0].get_color(), zorder=5, label=UNCONVERGED if first else None)
 
 
+def friction_and_viscosity(cells, stem, friction_title: str, viscosity_title: str) -> None:
+    """Two panels against I, tau / sigma and the apparent viscosity: one colour per saturation,
+    one line style and marker per cell. ``cells`` lists (name, runs, line style, marker)."""
+    fig, (fric, visc) = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    saturations = sorted(set().union(*(set(runs.saturation) for _, runs, _, _ in cells)))
+    for colour, S in zip(colours, saturations):
+        for name, runs, ls, marker in cells:
+            group = runs[runs.saturation == S]
+            if group.empty:
+                continue
+            style = {"color": colour, "ls": ls, "marker": marker}
+            label = f"S = {100 * S:g} %, {name}"
+            errorbar_series(fric, group, "inertia_number", "friction_coefficient",
+                            "friction_coefficient_stderr", label, **style)
+            errorbar_series(visc, group, "inertia_number", "apparent_viscosity_Pa_s",
+                            "apparent_viscosity_stderr_Pa_s", label, **style)
+    fric.set(xscale="log", xlabel="inertia number I", ylabel="tau / sigma", ylim=(0, None),
+             title=friction_title)
+    visc.set(xscale="log", yscale="log", xlabel="inertia number I",
+             ylabel="apparent viscosity tau / gamma_dot (Pa s)", title=viscosity_title)
+    visc.legend(fontsize=7)
+    save(fig, stem)
+
+
 def paper_law(ax, key, inertia, x_of_inertia=lambda i: i, label=None, **style):
     """Draw the paper's mu = A I^-B (Eq. 24 for 'paper-dry', Table 3 for the others)."""
     A, B = PAPER_POWER_LAWS[key]
@@ -47,13 +72,19 @@ def save(fig, stem) -> None:
     plt.close(fig)
 
 
+def collect_arguments(argv, description: str) -> argparse.Namespace:
+    """The figures' command line: ``--collect`` (rebuild the CSVs from the run folders) and
+    ``--runs`` (where the run folders are)."""
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("--collect", action="store_true", help="rebuild the CSVs from the run folders")
+    p.add_argument("--runs", type=Path, default=ROOT / "runs")
+    return p.parse_args(argv)
+
+
 def figure_main(argv, description: str, csv, collect, plot, selection: dict) -> None:
     """Command line of a one-CSV figure: ``--collect`` rebuilds the CSV from the run folders
     (``collect(runs) -> frame``, provenance records ``selection``); then ``plot(frame)``."""
-    p = argparse.ArgumentParser(description=description)
-    p.add_argument("--collect", action="store_true", help="rebuild the CSV from the run folders")
-    p.add_argument("--runs", type=Path, default=ROOT / "runs")
-    args = p.parse_args(argv)
+    args = collect_arguments(argv, description)
     if args.collect:
         write_with_provenance(collect(args.runs), csv, {"runs": str(args.runs), **selection})
     frame = read_result(csv)
