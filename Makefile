@@ -18,7 +18,7 @@ SHEAR_CELL = yade_scripts/shear_cell.py
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
         sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
-        sim-true3d
+        sim-true3d seed-scatter
 
 ## help: list the targets
 help:
@@ -136,6 +136,12 @@ stress-collapse:
 ##         friction's fall with sigma (runs: make batch TABLE=yade_scripts/tables/stiffness_check.table)
 stiffness-check:
 	$(PYTHON) -m postprocess.stiffness_check
+
+## seed-scatter: results/seed_scatter.csv, the spread between seeds at the points run with
+##         several (runs: make batch TABLE=yade_scripts/tables/seed_check.table) against one
+##         run's error bar
+seed-scatter:
+	$(PYTHON) -m postprocess.seed_scatter
 
 ## claims: results/claims.md, the paper's claims checked against results/fig11-13.csv
 claims:

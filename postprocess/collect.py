@@ -51,11 +51,12 @@ def steady_profile_nonlinearity(run_dir: Path, summary: dict) -> float:
     return profile_nonlinearity(profile, summary["shear_rate_1_s"])
 
 
-def campaign_runs(frame: pd.DataFrame) -> pd.DataFrame:
+def campaign_runs(frame: pd.DataFrame, vary: tuple[str, ...] = ()) -> pd.DataFrame:
     """The runs of the campaign's standard settings (``STANDARD_SETTINGS``: seed 1, the default
-    time step, gravity, material and stopping rule); the seed and time-step checks and
-    diagnostic runs (without gravity, say) are kept out of the figures."""
-    return select(frame, **STANDARD_SETTINGS)
+    time step, gravity, material and stopping rule), but for the settings named in ``vary``;
+    the seed and time-step checks and diagnostic runs (without gravity, say) are kept out of
+    the figures."""
+    return select(frame, **{k: v for k, v in STANDARD_SETTINGS.items() if k not in vary})
 
 
 def select(frame: pd.DataFrame, **equal) -> pd.DataFrame:
