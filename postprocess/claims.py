@@ -7,7 +7,7 @@ Two viscosities differ when they are more than two combined standard errors apar
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -163,6 +163,14 @@ def spread_shrinks_with_inertia(runs: pd.DataFrame, sigma: float = 1000.0) -> Cl
 WET_CLAIMS = (wet_above_dry, wet_rises_with_saturation, saturated_below_dry,
               spread_shrinks_with_inertia)
 """The paper's claims on the wet runs at one normal stress, ``check(runs, sigma)``."""
+
+
+def per_seed(runs: pd.DataFrame, sigma: float = 1000.0) -> list[Claim]:
+    """The pendular claims on each seed's runs alone (``runs`` has a ``seed`` column), so that
+    a verdict that one seed's flow state decides shows as verdicts that differ between seeds."""
+    return [replace(claim, text=f"seed {seed}: {claim.text}")
+            for seed, group in runs.groupby("seed")
+            for claim in (wet_above_dry(group, sigma), wet_rises_with_saturation(group, sigma))]
 
 
 def markdown(claims: list[Claim], title: str) -> str:

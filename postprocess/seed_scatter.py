@@ -28,8 +28,9 @@ def seeded_runs(runs: Path) -> pd.DataFrame:
     frame = select(campaign_runs(load_summaries(runs), vary=("seed",)), cell="walls", case=2,
                    n_z=1, normal_stress_Pa=1000.0)
     seeds = frame.groupby(KEYS).seed.transform("nunique")
-    columns = [*KEYS, "seed", *(c for pair in QUANTITIES.items() for c in pair), "strain",
-               "converged", "run_id", "git_commit"]
+    columns = [*KEYS, "normal_stress_Pa", "seed",
+               *(c for pair in QUANTITIES.items() for c in pair), "strain", "converged", "run_id",
+               "git_commit"]
     return frame[seeds >= 2][columns].sort_values([*KEYS, "seed"])
 
 

@@ -63,3 +63,17 @@ def test_spread_compares_the_saturations_every_inertia_number_has():
     claim = claims.spread_shrinks_with_inertia(extra)
     assert claim.verdict == "holds" and "S = 0, 10, 20, 50 %" in claim.evidence
     assert claims.spread_shrinks_with_inertia(extra, sigma=10000.0).verdict == "not checked"
+
+
+def test_per_seed_verdicts_differ_when_one_seed_flows_otherwise():
+    seed1 = frame([(0.0, 0.005, 200, 4), (0.1, 0.005, 54, 6), (0.2, 0.005, 313, 6)])
+    seed2 = frame([(0.0, 0.005, 196, 5), (0.1, 0.005, 326, 8), (0.2, 0.005, 340, 6)])
+    seed1["seed"], seed2["seed"] = 1, 2
+    verdicts = {c.text: c.verdict for c in claims.per_seed(pd.concat([seed1, seed2]))}
+    above = "below S_crit, wet viscosity exceeds dry (sigma = 1 kPa)"
+    rises = "below S_crit, wet viscosity rises with S (sigma = 1 kPa)"
+    assert verdicts[f"seed 1: {above}"] == "does not hold"
+    assert verdicts[f"seed 2: {above}"] == "holds"
+    # 340 +- 6 against 326 +- 8 is within two combined errors: not a rise
+    assert verdicts[f"seed 2: {rises}"] == "does not hold"
+    assert verdicts[f"seed 1: {rises}"] == "holds"

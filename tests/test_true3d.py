@@ -1,4 +1,4 @@
-"""The true-3D comparison pairs the two cells only where both ran, and judges both on those points."""
+"""The true-3D comparison pairs the two cells where both ran and judges both on those points."""
 import pandas as pd
 
 from postprocess import true3d
