@@ -15,13 +15,12 @@ from pathlib import Path
 import pandas as pd
 
 from postprocess import claims
-from postprocess.collect import campaign_runs, load_summaries, paired, select
+from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
 from postprocess.fits import fit_friction_law
 from postprocess.provenance import ROOT, write_with_provenance
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
 
 RESULTS = ROOT / "results"
-KEYS = ["saturation", "inertia_number"]
 VALUES = ["friction_coefficient", "friction_coefficient_stderr", "apparent_viscosity_Pa_s",
           "apparent_viscosity_stderr_Pa_s", "bulk_shear_rate_1_s", "shear_rate_1_s",
           "profile_nonlinearity", "packing_fraction", "coordination_number",
@@ -33,12 +32,12 @@ def both_cells(runs: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     periodic = select(frame, cell="periodic", normal_stress_Pa=1000.0)
     periodic = periodic[(periodic.n_particles == 1000) & (periodic.packing == "random")]
     walls = select(frame, cell="walls", case=2, n_z=1, normal_stress_Pa=1000.0)
-    return (periodic[["normal_stress_Pa", *KEYS, *VALUES]].sort_values(KEYS),
-            walls[["normal_stress_Pa", *KEYS, *VALUES]].sort_values(KEYS))
+    return (periodic[["normal_stress_Pa", *POINT, *VALUES]].sort_values(POINT),
+            walls[["normal_stress_Pa", *POINT, *VALUES]].sort_values(POINT))
 
 
 def comparison(periodic: pd.DataFrame, walls: pd.DataFrame) -> pd.DataFrame:
-    return paired(walls, periodic, KEYS, ("walls", "periodic"),
+    return paired(walls, periodic, POINT, ("walls", "periodic"),
                   ("friction_coefficient", "apparent_viscosity_Pa_s"))
 
 
@@ -53,8 +52,7 @@ def friction_fits(periodic: pd.DataFrame) -> pd.DataFrame:
 
 
 def claims_table(periodic: pd.DataFrame, walls: pd.DataFrame) -> str:
-    return "\n".join(claims.markdown([check(frame) for check in claims.WET_CLAIMS],
-                                     f"The paper's claims in the {name} (sigma = 1 kPa)")
+    return "\n".join(claims.wet_markdown(frame, f"The paper's claims in the {name} (sigma = 1 kPa)")
                      for name, frame in (("wall-free periodic cell", periodic),
                                          ("wall-driven cell", walls)))
 

@@ -165,6 +165,11 @@ WET_CLAIMS = (wet_above_dry, wet_rises_with_saturation, saturated_below_dry,
 """The paper's claims on the wet runs at one normal stress, ``check(runs, sigma)``."""
 
 
+def wet_markdown(runs: pd.DataFrame, title: str) -> str:
+    """The ``WET_CLAIMS`` on ``runs`` (at 1 kPa) as one markdown table."""
+    return markdown([check(runs) for check in WET_CLAIMS], title)
+
+
 def per_seed(runs: pd.DataFrame, sigma: float = 1000.0) -> list[Claim]:
     """The pendular claims on each seed's runs alone (``runs`` has a ``seed`` column), so that
     a verdict that one seed's flow state decides shows as verdicts that differ between seeds."""

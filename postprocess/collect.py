@@ -20,6 +20,9 @@ from postprocess.provenance import ROOT, write_with_provenance
 from postprocess.steady_state import mean_profile, profile_nonlinearity
 from yade_scripts.run_params import DEFAULTS, OPTIONS
 
+POINT = ["saturation", "inertia_number"]
+"""The columns that name a point of the rheology at one normal stress."""
+
 STANDARD_SETTINGS = {name: DEFAULTS[name] for name in ("seed", *OPTIONS)}
 """The settings every run of the figures shares (seed 1 and every option at its default); a run
 records them in its provenance."""

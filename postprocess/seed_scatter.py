@@ -15,11 +15,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from postprocess.collect import campaign_runs, load_summaries, select
+from postprocess.collect import POINT, campaign_runs, load_summaries, select
 from postprocess.provenance import ROOT, write_with_provenance
 
 RESULTS = ROOT / "results"
-KEYS = ["saturation", "inertia_number"]
 QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
               "apparent_viscosity_Pa_s": "apparent_viscosity_stderr_Pa_s"}
 
@@ -27,18 +26,18 @@ QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
 def seeded_runs(runs: Path) -> pd.DataFrame:
     frame = select(campaign_runs(load_summaries(runs), vary=("seed",)), cell="walls", case=2,
                    n_z=1, normal_stress_Pa=1000.0)
-    seeds = frame.groupby(KEYS).seed.transform("nunique")
-    columns = [*KEYS, "normal_stress_Pa", "seed",
+    seeds = frame.groupby(POINT).seed.transform("nunique")
+    columns = [*POINT, "normal_stress_Pa", "seed",
                *(c for pair in QUANTITIES.items() for c in pair), "strain", "converged", "run_id",
                "git_commit"]
-    return frame[seeds >= 2][columns].sort_values([*KEYS, "seed"])
+    return frame[seeds >= 2][columns].sort_values([*POINT, "seed"])
 
 
 def scatter(runs: pd.DataFrame) -> pd.DataFrame:
     """Per (S, I): seeds, and for each quantity the seeds' mean and standard deviation, the mean
     of the runs' own standard errors, and the ratio of the two."""
     rows = []
-    for (S, inertia), group in runs.groupby(KEYS):
+    for (S, inertia), group in runs.groupby(POINT):
         row = {"saturation": S, "inertia_number": inertia, "seeds": len(group),
                "converged_runs": int(group.converged.astype(bool).sum())}
         for q, err in QUANTITIES.items():

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from postprocess import claims
-from postprocess.collect import campaign_runs, load_summaries, paired, select
+from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
 from postprocess.provenance import ROOT, read_result, write_with_provenance
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
 from yade_scripts.run_params import read_table
@@ -25,11 +25,11 @@ from yade_scripts.run_params import read_table
 RESULTS = ROOT / "results"
 CSV = RESULTS / "true3d.csv"
 TABLE = ROOT / "yade_scripts" / "tables" / "true3d.table"
-KEYS = ["saturation", "inertia_number"]
 VALUES = ["run_id", "normal_stress_Pa", "friction_coefficient", "friction_coefficient_stderr",
           "apparent_viscosity_Pa_s", "apparent_viscosity_stderr_Pa_s", "bulk_shear_rate_1_s",
           "shear_rate_1_s", "profile_nonlinearity", "packing_fraction", "coordination_number",
-          "bridges", "converged", "n_particles", "wall_time_s", "git_commit"]
+          "bridges", "strain", "converged", "n_particles", "steps", "wall_time_s",
+          "particle_steps_per_s", "git_commit"]
 CELLS = {1: "nz1", 5: "nz5"}
 
 
@@ -47,26 +47,23 @@ def collect(runs: Path, table: Path = TABLE) -> pd.DataFrame:
     points = table_points(table)
     at_table = [(round(s, 6), round(i, 9)) in points
                 for s, i in zip(frame.saturation, frame.inertia_number)]
-    return frame[at_table][["n_z", *KEYS, *VALUES]].sort_values(["n_z", *KEYS])
+    return frame[at_table][["n_z", *POINT, *VALUES]].sort_values(["n_z", *POINT])
 
 
 def comparison(frame: pd.DataFrame) -> pd.DataFrame:
     thick, thin = (frame[frame.n_z == n].drop(columns="n_z") for n in (5, 1))
-    return paired(thick, thin, KEYS, (CELLS[5], CELLS[1]),
+    return paired(thick, thin, POINT, (CELLS[5], CELLS[1]),
                   ("friction_coefficient", "apparent_viscosity_Pa_s"))
 
 
 def claims_table(frame: pd.DataFrame) -> str:
     """The wet claims in each cell, over the (S, I) pairs both cells ran, so that the two
     verdicts rest on the same points."""
-    both = comparison(frame)[KEYS]
-    parts = []
-    for n_z, name in CELLS.items():
-        cell = frame[frame.n_z == n_z].merge(both, on=KEYS)
-        parts.append(claims.markdown([check(cell) for check in claims.WET_CLAIMS],
-                                     f"The paper's claims in the n_z = {n_z} cell at the "
-                                     f"true-3D table's points (sigma = 1 kPa)"))
-    return "\n".join(parts)
+    both = comparison(frame)[POINT]
+    return "\n".join(claims.wet_markdown(frame[frame.n_z == n_z].merge(both, on=POINT),
+                                         f"The paper's claims in the n_z = {n_z} cell at the "
+                                         f"true-3D table's points (sigma = 1 kPa)")
+                     for n_z in CELLS)
 
 
 def plot(frame: pd.DataFrame) -> None:
