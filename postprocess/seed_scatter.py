@@ -5,7 +5,10 @@ run with two or more seeds (``yade_scripts/tables/seed_check.table`` beside the 
 1). Writes ``results/seed_runs.csv`` (one row a run) and ``results/seed_scatter.csv`` (per point:
 the seeds' mean and standard deviation of tau/sigma and of the apparent viscosity, the mean
 batch-means standard error one run reports, and their ratio: above 1, one run's error bar
-understates the uncertainty of the point).
+understates the uncertainty of the point), and ``figures/seed_states.png`` / ``.pdf``: at each
+point, tau/sigma against strain for every seed, from the runs' committed ``timeseries.csv``, with
+the steady-state mean over the steady part (the second half of the strain), so the flow state each
+seed took can be seen.
 
     /usr/bin/python3 -m postprocess.seed_scatter
 """
@@ -13,10 +16,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib.pyplot as plt
 import pandas as pd
 
 from postprocess.collect import POINT, campaign_runs, load_summaries, select
 from postprocess.provenance import ROOT, write_with_provenance
+from postprocess.rheometer_plots import save
+from postprocess.steady_state import steady_part
 
 RESULTS = ROOT / "results"
 QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
@@ -49,6 +55,36 @@ def scatter(runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def plot_states(runs: pd.DataFrame, run_dirs: Path, stem) -> None:
+    """One panel per (S, I): each seed's window means of tau/sigma against strain (dashed: the run
+    reached the strain limit unconverged) and, over its steady part, the steady-state mean."""
+    points = list(runs.groupby(POINT))
+    columns = min(5, len(points))
+    rows = -(-len(points) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 2.8 * rows), sharex=True,
+                             sharey=True, constrained_layout=True, squeeze=False)
+    for ax, ((S, inertia), group) in zip(axes.flat, points):
+        for run in group.itertuples():
+            series = pd.read_csv(run_dirs / run.run_id / "timeseries.csv")
+            mu = series.shear_stress_Pa / run.normal_stress_Pa
+            line, = ax.plot(series.strain, mu, lw=0.8, ls="-" if run.converged else "--",
+                            label=f"seed {run.seed}")
+            steady = steady_part(series.strain)
+            ax.plot(series.strain[steady], [run.friction_coefficient] * int(steady.sum()),
+                    color=line.get_color(), lw=2)
+        ax.set_title(f"S = {100 * S:g} %, I = {inertia:g}", fontsize=9)
+        ax.legend(fontsize=6)
+    for ax in axes.flat[len(points):]:
+        ax.set_axis_off()
+    for ax in axes[-1]:
+        ax.set_xlabel("strain")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("tau / sigma")
+    fig.suptitle("Wall cell, case 2, n_z = 1, 1 kPa: window means per seed (thick: steady mean; "
+                 "dashed: unconverged)", fontsize=10)
+    save(fig, stem)
+
+
 def main(argv=None) -> None:
     runs = seeded_runs(ROOT / "runs")
     if runs.empty:
@@ -58,6 +94,7 @@ def main(argv=None) -> None:
     write_with_provenance(runs, RESULTS / "seed_runs.csv", params)
     table = scatter(runs)
     write_with_provenance(table, RESULTS / "seed_scatter.csv", params)
+    plot_states(runs, ROOT / "runs", ROOT / "figures" / "seed_states")
     print(table.to_string(index=False, float_format="%.4g"))
 
 

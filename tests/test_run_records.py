@@ -1,0 +1,40 @@
+"""Every committed run's steady-state numbers can be traced to its committed time series.
+
+``summary.json`` holds the statistics a run computed at its end (``shear_cell.summarise``);
+recomputing them from the run's ``timeseries.csv`` with ``postprocess.steady_state`` must give the
+same values, so the campaign's figures and fits rest on the window means kept in the repository.
+"""
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from postprocess.steady_state import steady_state
+from tests.conftest import ROOT
+
+SUMMARIES = sorted((ROOT / "runs").glob("*/summary.json"))
+
+
+@pytest.mark.skipif(not SUMMARIES, reason="no run summaries in runs/")
+def test_each_summary_is_recomputed_from_its_time_series():
+    mismatches = []
+    for path in SUMMARIES:
+        summary = json.loads(path.read_text())
+        series_path = path.parent / "timeseries.csv"
+        assert series_path.exists(), f"{path.parent.name}: summary.json without timeseries.csv"
+        series = pd.read_csv(series_path)
+        tau = steady_state(series.strain, series.shear_stress_Pa)
+        target = summary["provenance"]["parameters"]["target_rel_error"]
+        recomputed = {
+            "shear_stress_Pa": tau.mean, "shear_stress_stderr_Pa": tau.stderr,
+            "friction_coefficient": tau.mean / summary["normal_stress_Pa"],
+            "apparent_viscosity_Pa_s": tau.mean / summary["shear_rate_1_s"],
+            "steady_from_strain": tau.start_strain, "strain": series.strain.iloc[-1],
+            "steps": series.step.iloc[-1]}
+        mismatches += [f"{path.parent.name}: {k} {summary[k]!r} != {v!r}"
+                       for k, v in recomputed.items() if not np.isclose(summary[k], v, rtol=1e-9)]
+        converged = tau.is_steady and tau.rel_error <= target
+        if converged != summary["converged"]:
+            mismatches.append(f"{path.parent.name}: converged {summary['converged']} != {converged}")
+    assert not mismatches, "\n".join(mismatches)
