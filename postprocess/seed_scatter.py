@@ -8,7 +8,9 @@ batch-means standard error one run reports, and their ratio: above 1, one run's 
 understates the uncertainty of the point), and ``figures/seed_states.png`` / ``.pdf``: at each
 point, tau/sigma against strain for every seed, from the runs' committed ``timeseries.csv``, with
 the steady-state mean over the steady part (the second half of the strain), so the flow state each
-seed took can be seen.
+seed took can be seen. Runs of ``long_strain_check.table``, which go on past convergence to the
+strain limit, are drawn beside the same seed's standard run and set beside it in
+``results/long_strain_check.csv``.
 
     /usr/bin/python3 -m postprocess.seed_scatter
 """
@@ -19,24 +21,45 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from postprocess.collect import POINT, campaign_runs, load_summaries, select
+from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
 from postprocess.provenance import ROOT, write_with_provenance
 from postprocess.rheometer_plots import save
 from postprocess.steady_state import steady_part
+from yade_scripts.run_params import DEFAULTS
 
 RESULTS = ROOT / "results"
 QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
               "apparent_viscosity_Pa_s": "apparent_viscosity_stderr_Pa_s"}
 
 
-def seeded_runs(runs: Path) -> pd.DataFrame:
-    frame = select(campaign_runs(load_summaries(runs), vary=("seed",)), cell="walls", case=2,
-                   n_z=1, normal_stress_Pa=1000.0)
+COLUMNS = [*POINT, "normal_stress_Pa", "seed", *(c for pair in QUANTITIES.items() for c in pair),
+           "steady_from_strain", "strain", "converged", "run_id", "git_commit"]
+
+
+def paper_cell(frame: pd.DataFrame) -> pd.DataFrame:
+    return select(frame, cell="walls", case=2, n_z=1, normal_stress_Pa=1000.0)
+
+
+def seeded_runs(frame: pd.DataFrame) -> pd.DataFrame:
+    """The standard runs at every point run with two or more seeds."""
+    frame = campaign_runs(paper_cell(frame), vary=("seed",))
     seeds = frame.groupby(POINT).seed.transform("nunique")
-    columns = [*POINT, "normal_stress_Pa", "seed",
-               *(c for pair in QUANTITIES.items() for c in pair), "strain", "converged", "run_id",
-               "git_commit"]
-    return frame[seeds >= 2][columns].sort_values([*POINT, "seed"])
+    return frame[seeds >= 2][COLUMNS].sort_values([*POINT, "seed"])
+
+
+def long_runs(frame: pd.DataFrame) -> pd.DataFrame:
+    """Runs made to go on past convergence (``long_strain_check.table``: a min_strain above the
+    default), otherwise at the standard settings."""
+    frame = campaign_runs(paper_cell(frame), vary=("seed", "min_strain"))
+    return frame[frame.min_strain != DEFAULTS["min_strain"]][[*COLUMNS, "min_strain"]]
+
+
+def long_strain_pairs(standard: pd.DataFrame, long: pd.DataFrame) -> pd.DataFrame:
+    """Each long run beside the standard run of its point and seed, which stopped as soon as it
+    converged (columns ``_long`` and ``_standard``, and their ratio of tau/sigma): does the flow
+    state a standard run measured last?"""
+    return paired(long, standard, [*POINT, "seed"], ("long", "standard"),
+                  ("friction_coefficient",)).sort_values([*POINT, "seed"])
 
 
 def scatter(runs: pd.DataFrame) -> pd.DataFrame:
@@ -55,9 +78,10 @@ def scatter(runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plot_states(runs: pd.DataFrame, run_dirs: Path, stem) -> None:
+def plot_states(runs: pd.DataFrame, long: pd.DataFrame, run_dirs: Path, stem) -> None:
     """One panel per (S, I): each seed's window means of tau/sigma against strain (dashed: the run
-    reached the strain limit unconverged) and, over its steady part, the steady-state mean."""
+    reached the strain limit unconverged; dotted: a long run of that seed) and, over its steady
+    part, the steady-state mean."""
     points = list(runs.groupby(POINT))
     columns = min(5, len(points))
     rows = -(-len(points) // columns)
@@ -65,13 +89,10 @@ def plot_states(runs: pd.DataFrame, run_dirs: Path, stem) -> None:
                              sharey=True, constrained_layout=True, squeeze=False)
     for ax, ((S, inertia), group) in zip(axes.flat, points):
         for run in group.itertuples():
-            series = pd.read_csv(run_dirs / run.run_id / "timeseries.csv")
-            mu = series.shear_stress_Pa / run.normal_stress_Pa
-            line, = ax.plot(series.strain, mu, lw=0.8, ls="-" if run.converged else "--",
-                            label=f"seed {run.seed}")
-            steady = steady_part(series.strain)
-            ax.plot(series.strain[steady], [run.friction_coefficient] * int(steady.sum()),
-                    color=line.get_color(), lw=2)
+            colour = draw_run(ax, run, run_dirs, "-" if run.converged else "--", f"seed {run.seed}")
+            for extra in select(long, saturation=S, inertia_number=inertia, seed=run.seed).itertuples():
+                draw_run(ax, extra, run_dirs, ":", f"seed {run.seed}, min strain "
+                         f"{extra.min_strain:g}", colour=colour)
         ax.set_title(f"S = {100 * S:g} %, I = {inertia:g}", fontsize=9)
         ax.legend(fontsize=6)
     for ax in axes.flat[len(points):]:
@@ -81,12 +102,25 @@ def plot_states(runs: pd.DataFrame, run_dirs: Path, stem) -> None:
     for ax in axes[:, 0]:
         ax.set_ylabel("tau / sigma")
     fig.suptitle("Wall cell, case 2, n_z = 1, 1 kPa: window means per seed (thick: steady mean; "
-                 "dashed: unconverged)", fontsize=10)
+                 "dashed: unconverged; dotted: long run)", fontsize=10)
     save(fig, stem)
 
 
+def draw_run(ax, run, run_dirs: Path, ls: str, label: str, colour=None):
+    """One run's window means of tau/sigma against strain, and its steady mean over the steady
+    part; returns the colour used."""
+    series = pd.read_csv(run_dirs / run.run_id / "timeseries.csv")
+    line, = ax.plot(series.strain, series.shear_stress_Pa / run.normal_stress_Pa, lw=0.8, ls=ls,
+                    color=colour, label=label)
+    steady = steady_part(series.strain)
+    ax.plot(series.strain[steady], [run.friction_coefficient] * int(steady.sum()),
+            color=line.get_color(), lw=2)
+    return line.get_color()
+
+
 def main(argv=None) -> None:
-    runs = seeded_runs(ROOT / "runs")
+    frame = load_summaries(ROOT / "runs")
+    runs = seeded_runs(frame)
     if runs.empty:
         raise SystemExit("no point run with two or more seeds: "
                          "make batch TABLE=yade_scripts/tables/seed_check.table")
@@ -94,7 +128,14 @@ def main(argv=None) -> None:
     write_with_provenance(runs, RESULTS / "seed_runs.csv", params)
     table = scatter(runs)
     write_with_provenance(table, RESULTS / "seed_scatter.csv", params)
-    plot_states(runs, ROOT / "runs", ROOT / "figures" / "seed_states")
+    long = long_runs(frame)
+    if not long.empty:
+        pairs = long_strain_pairs(runs, long)
+        write_with_provenance(pairs, RESULTS / "long_strain_check.csv", params)
+        print(pairs[[*POINT, "seed", "friction_coefficient_standard", "strain_standard",
+                     "friction_coefficient_long", "strain_long", "converged_long"]]
+              .to_string(index=False, float_format="%.4g"))
+    plot_states(runs, long, ROOT / "runs", ROOT / "figures" / "seed_states")
     print(table.to_string(index=False, float_format="%.4g"))
 
 
