@@ -40,11 +40,14 @@ def paper_cell(frame: pd.DataFrame) -> pd.DataFrame:
     return select(frame, cell="walls", case=2, n_z=1, normal_stress_Pa=1000.0)
 
 
-def seeded_runs(frame: pd.DataFrame) -> pd.DataFrame:
+def standard_runs(frame: pd.DataFrame) -> pd.DataFrame:
+    """The runs of the standard settings, any seed."""
+    return campaign_runs(paper_cell(frame), vary=("seed",))[COLUMNS].sort_values([*POINT, "seed"])
+
+
+def seeded_runs(standard: pd.DataFrame) -> pd.DataFrame:
     """The standard runs at every point run with two or more seeds."""
-    frame = campaign_runs(paper_cell(frame), vary=("seed",))
-    seeds = frame.groupby(POINT).seed.transform("nunique")
-    return frame[seeds >= 2][COLUMNS].sort_values([*POINT, "seed"])
+    return standard[standard.groupby(POINT).seed.transform("nunique") >= 2]
 
 
 def long_runs(frame: pd.DataFrame) -> pd.DataFrame:
@@ -79,7 +82,7 @@ def scatter(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def plot_states(runs: pd.DataFrame, long: pd.DataFrame, run_dirs: Path, stem) -> None:
-    """One panel per (S, I): each seed's window means of tau/sigma against strain (dashed: the run
+    """One panel per (S, I) of ``runs`` (the points run with several seeds or a long run): each seed's window means of tau/sigma against strain (dashed: the run
     reached the strain limit unconverged; dotted: a long run of that seed) and, over its steady
     part, the steady-state mean."""
     points = list(runs.groupby(POINT))
@@ -120,7 +123,8 @@ def draw_run(ax, run, run_dirs: Path, ls: str, label: str, colour=None):
 
 def main(argv=None) -> None:
     frame = load_summaries(ROOT / "runs")
-    runs = seeded_runs(frame)
+    standard = standard_runs(frame)
+    runs = seeded_runs(standard)
     if runs.empty:
         raise SystemExit("no point run with two or more seeds: "
                          "make batch TABLE=yade_scripts/tables/seed_check.table")
@@ -130,12 +134,14 @@ def main(argv=None) -> None:
     write_with_provenance(table, RESULTS / "seed_scatter.csv", params)
     long = long_runs(frame)
     if not long.empty:
-        pairs = long_strain_pairs(runs, long)
+        pairs = long_strain_pairs(standard, long)
         write_with_provenance(pairs, RESULTS / "long_strain_check.csv", params)
         print(pairs[[*POINT, "seed", "friction_coefficient_standard", "strain_standard",
                      "friction_coefficient_long", "strain_long", "converged_long"]]
               .to_string(index=False, float_format="%.4g"))
-    plot_states(runs, long, ROOT / "runs", ROOT / "figures" / "seed_states")
+    at_long_points = standard.set_index(POINT).index.isin(long.set_index(POINT).index)
+    shown = standard[standard.index.isin(runs.index) | at_long_points]
+    plot_states(shown, long, ROOT / "runs", ROOT / "figures" / "seed_states")
     print(table.to_string(index=False, float_format="%.4g"))
 
 

@@ -26,7 +26,7 @@ def test_scatter_of_gaussian_seeds_matches_their_standard_deviation():
 
 def test_a_long_run_is_paired_with_the_standard_run_of_its_seed_only():
     from postprocess.collect import STANDARD_SETTINGS
-    from postprocess.seed_scatter import long_runs, long_strain_pairs, seeded_runs
+    from postprocess.seed_scatter import long_runs, long_strain_pairs, seeded_runs, standard_runs
 
     def run(seed, mu, **settings):
         return {**STANDARD_SETTINGS, "cell": "walls", "case": 2, "n_z": 1,
@@ -39,7 +39,7 @@ def test_a_long_run_is_paired_with_the_standard_run_of_its_seed_only():
     frame = pd.DataFrame([run(1, 0.16), run(2, 1.0), run(3, 1.03),
                           run(2, 0.2, min_strain=10.0, strain=10.0),
                           run(2, 0.9, dt_safety=0.15)])  # another check: in neither set
-    standard, long = seeded_runs(frame), long_runs(frame)
+    standard, long = seeded_runs(standard_runs(frame)), long_runs(frame)
     assert sorted(standard.friction_coefficient) == [0.16, 1.0, 1.03]
     pairs = long_strain_pairs(standard, long)
     assert len(pairs) == 1 and pairs.seed.iloc[0] == 2
