@@ -9,8 +9,8 @@ understates the uncertainty of the point), and ``figures/seed_states.png`` / ``.
 point, tau/sigma against strain for every seed, from the runs' committed ``timeseries.csv``, with
 the steady-state mean over the steady part (the second half of the strain), so the flow state each
 seed took can be seen. Runs of ``long_strain_check.table``, which go on past convergence to the
-strain limit, are drawn beside the same seed's standard run and set beside it in
-``results/long_strain_check.csv``.
+strain limit, are drawn beside the same seed's standard run, listed in ``results/long_runs.csv``
+and set beside the standard run in ``results/long_strain_check.csv``.
 
     /usr/bin/python3 -m postprocess.seed_scatter
 """
@@ -82,9 +82,9 @@ def scatter(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def plot_states(runs: pd.DataFrame, long: pd.DataFrame, run_dirs: Path, stem) -> None:
-    """One panel per (S, I) of ``runs`` (the points run with several seeds or a long run): each seed's window means of tau/sigma against strain (dashed: the run
-    reached the strain limit unconverged; dotted: a long run of that seed) and, over its steady
-    part, the steady-state mean."""
+    """One panel per (S, I) of ``runs`` (the points run with several seeds or a long run): each
+    seed's window means of tau/sigma against strain (dashed: the run reached the strain limit
+    unconverged; dotted: a long run of that seed) and, over its steady part, the steady mean."""
     points = list(runs.groupby(POINT))
     columns = min(5, len(points))
     rows = -(-len(points) // columns)
@@ -93,7 +93,8 @@ def plot_states(runs: pd.DataFrame, long: pd.DataFrame, run_dirs: Path, stem) ->
     for ax, ((S, inertia), group) in zip(axes.flat, points):
         for run in group.itertuples():
             colour = draw_run(ax, run, run_dirs, "-" if run.converged else "--", f"seed {run.seed}")
-            for extra in select(long, saturation=S, inertia_number=inertia, seed=run.seed).itertuples():
+            same_seed = select(long, saturation=S, inertia_number=inertia, seed=run.seed)
+            for extra in same_seed.itertuples():
                 draw_run(ax, extra, run_dirs, ":", f"seed {run.seed}, min strain "
                          f"{extra.min_strain:g}", colour=colour)
         ax.set_title(f"S = {100 * S:g} %, I = {inertia:g}", fontsize=9)
@@ -134,6 +135,7 @@ def main(argv=None) -> None:
     write_with_provenance(table, RESULTS / "seed_scatter.csv", params)
     long = long_runs(frame)
     if not long.empty:
+        write_with_provenance(long, RESULTS / "long_runs.csv", params)
         pairs = long_strain_pairs(standard, long)
         write_with_provenance(pairs, RESULTS / "long_strain_check.csv", params)
         print(pairs[[*POINT, "seed", "friction_coefficient_standard", "strain_standard",
