@@ -30,8 +30,6 @@ from yade_scripts.run_params import DEFAULTS
 RESULTS = ROOT / "results"
 QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
               "apparent_viscosity_Pa_s": "apparent_viscosity_stderr_Pa_s"}
-
-
 COLUMNS = [*POINT, "normal_stress_Pa", "seed", *(c for pair in QUANTITIES.items() for c in pair),
            "steady_from_strain", "strain", "converged", "run_id", "git_commit"]
 

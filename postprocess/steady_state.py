@@ -45,6 +45,10 @@ class SteadyState:
     def rel_error(self) -> float:
         return self.stderr / abs(self.mean) if self.mean else math.inf
 
+    def converged(self, target_rel_error: float) -> bool:
+        """A run's stopping test: steady, and the mean's relative error at most the target."""
+        return self.is_steady and self.rel_error <= target_rel_error
+
 
 def steady_part(strain):
     """Boolean mask of the steady part: the second half of the strain reached."""

@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from postprocess.steady_state import steady_state
+from yade_scripts.shear_cell import WINDOWS_PER_CHUNK
 from tests.conftest import ROOT
 
 SUMMARIES = sorted((ROOT / "runs").glob("*/summary.json"))
@@ -34,7 +35,22 @@ def test_each_summary_is_recomputed_from_its_time_series():
             "steps": series.step.iloc[-1]}
         mismatches += [f"{path.parent.name}: {k} {summary[k]!r} != {v!r}"
                        for k, v in recomputed.items() if not np.isclose(summary[k], v, rtol=1e-9)]
-        converged = tau.is_steady and tau.rel_error <= target
+        converged = tau.converged(target)
         if converged != summary["converged"]:
             mismatches.append(f"{path.parent.name}: converged {summary['converged']} != {converged}")
     assert not mismatches, "\n".join(mismatches)
+
+
+LONG_RUNS = sorted((ROOT / "runs").glob("*_minstrain10/summary.json"))
+
+
+@pytest.mark.skipif(not LONG_RUNS, reason="no long runs in runs/")
+def test_a_long_run_repeats_its_standard_run_up_to_the_first_checkpoint():
+    """Same seed, same physics: the windows before the first checkpoint (where a resume could
+    start) are identical; a resumed run may depart from an uninterrupted one after its resume."""
+    for path in LONG_RUNS:
+        standard = path.parent.with_name(path.parent.name.removesuffix("_minstrain10"))
+        first_chunk = WINDOWS_PER_CHUNK
+        a = pd.read_csv(standard / "timeseries.csv").iloc[:first_chunk]
+        b = pd.read_csv(path.parent / "timeseries.csv").iloc[:first_chunk]
+        assert len(a) == first_chunk and a.equals(b), path.parent.name

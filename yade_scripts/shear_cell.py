@@ -87,7 +87,7 @@ def summarise(cell: RheometerCell, wall_time: float, session_wall: float, steps_
         "bridges": float(steady.bridges.mean()),
         "steady_from_strain": tau.start_strain, "strain": float(series.strain.iloc[-1]),
         "steady": tau.is_steady, "shear_stress_rel_error": tau.rel_error,
-        "converged": tau.is_steady and tau.rel_error <= p.target_rel_error,
+        "converged": tau.converged(p.target_rel_error),
         "seed": p.seed, "time_step_s": cell.time_step, "steps": int(series.step.iloc[-1]),
         "wall_time_s": wall_time, "particle_steps_per_s": spheres * steps_run / session_wall,
         **cell.summary_extras(steady),
@@ -104,7 +104,7 @@ def _converged(cell: RheometerCell) -> bool:
         tau = steady_state(series.strain, series.shear_stress_Pa)
     except ValueError:  # too few windows yet
         return False
-    return tau.is_steady and tau.rel_error <= p.target_rel_error
+    return tau.converged(p.target_rel_error)
 
 
 # -- the run ---------------------------------------------------------------------------------
