@@ -18,7 +18,7 @@ SHEAR_CELL = yade_scripts/shear_cell.py
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
         sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
-        sim-true3d seed-scatter
+        sim-true3d seed-scatter long-strain
 
 ## help: list the targets
 help:
@@ -143,7 +143,14 @@ stiffness-check:
 seed-scatter:
 	$(PYTHON) -m postprocess.seed_scatter
 
-## claims: results/claims.md, the paper's claims checked against results/fig11-13.csv
+## long-strain: long runs (strain 10) beside the standard runs they repeat, Figs 12-13 and
+##         Table 3 with them in place (runs: make batch TABLE=yade_scripts/tables/fig13_long.table
+##         and long_strain_check.table), from the run folders and results/fig12-13.csv
+long-strain:
+	$(PYTHON) -m postprocess.long_strain
+
+## claims: results/claims.md, the paper's claims checked against results/fig11-13.csv (and
+##         fig12_long/fig13_long.csv, seed_runs.csv: make long-strain seed-scatter first)
 claims:
 	$(PYTHON) -m postprocess.claims_report
 

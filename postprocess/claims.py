@@ -165,6 +165,12 @@ WET_CLAIMS = (wet_above_dry, wet_rises_with_saturation, saturated_below_dry,
 """The paper's claims on the wet runs at one normal stress, ``check(runs, sigma)``."""
 
 
+def wet_checks(runs: pd.DataFrame) -> list[Claim]:
+    """The ``WET_CLAIMS`` at every normal stress of the wet runs (1 kPa if there are none)."""
+    stresses = sorted(runs[runs.saturation > 0].normal_stress_Pa.unique()) or [1000.0]
+    return [check(runs, sigma) for sigma in stresses for check in WET_CLAIMS]
+
+
 def wet_markdown(runs: pd.DataFrame, title: str) -> str:
     """The ``WET_CLAIMS`` on ``runs`` (at 1 kPa) as one markdown table."""
     return markdown([check(runs) for check in WET_CLAIMS], title)

@@ -8,9 +8,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
 
 from isph_fenicsx.rheology import PAPER_POWER_LAWS  # noqa: E402
 from postprocess.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
+from postprocess.steady_state import steady_part  # noqa: E402
 
 
 UNCONVERGED = "open: not converged (strain limit)"
@@ -53,6 +55,19 @@ def friction_and_viscosity(cells, stem, friction_title: str, viscosity_title: st
              ylabel="apparent viscosity tau / gamma_dot (Pa s)", title=viscosity_title)
     visc.legend(fontsize=7)
     save(fig, stem)
+
+
+def draw_strain_series(ax, run_dir: Path, normal_stress_Pa: float, steady_mean: float, ls: str,
+                       label: str, colour=None):
+    """One run's window means of tau/sigma against strain (its committed ``timeseries.csv``)
+    and, thick over its steady part, its steady mean; returns the colour used."""
+    series = pd.read_csv(Path(run_dir) / "timeseries.csv")
+    line, = ax.plot(series.strain, series.shear_stress_Pa / normal_stress_Pa, lw=0.8, ls=ls,
+                    color=colour, label=label)
+    steady = steady_part(series.strain)
+    ax.plot(series.strain[steady], [steady_mean] * int(steady.sum()), color=line.get_color(),
+            lw=2)
+    return line.get_color()
 
 
 def paper_law(ax, key, inertia, x_of_inertia=lambda i: i, label=None, **style):
