@@ -24,22 +24,19 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
-from postprocess.paper_geometry import COLUMNS, with_paper
+from postprocess.collect import POINT, load_summaries, paired, select
+from postprocess.paper_geometry import COLUMNS, paper_cell, with_paper
 from postprocess.provenance import ROOT, read_result, write_with_provenance
 from postprocess.rheometer_plots import draw_strain_series, save
 from postprocess.table3 import table3
 from yade_scripts.run_params import DEFAULTS
 
 RESULTS = ROOT / "results"
-KEY = [*POINT, "normal_stress_Pa", "seed"]
+AT_STRESS = [*POINT, "normal_stress_Pa"]
+"""The columns that name a point at one normal stress: a run of a figure."""
+KEY = [*AT_STRESS, "seed"]
 """The columns that pair a long run with its standard run."""
 RUN_COLUMNS = [*COLUMNS, "seed", "steady_from_strain"]
-
-
-def paper_cell(frame: pd.DataFrame, vary: tuple[str, ...]) -> pd.DataFrame:
-    """The runs of the paper's geometry at the standard settings but for ``vary``."""
-    return campaign_runs(select(frame, cell="walls", case=2, n_z=1), vary=vary)
 
 
 def standard_runs(frame: pd.DataFrame) -> pd.DataFrame:
@@ -69,13 +66,12 @@ def long_strain_pairs(standard: pd.DataFrame, long: pd.DataFrame) -> pd.DataFram
 def with_long_runs(figure_runs: pd.DataFrame, long: pd.DataFrame) -> pd.DataFrame:
     """A figure's runs (seed 1) with each run that has a seed-1 long run replaced by it, marked
     in ``long_run``; the paper's law columns recomputed for the replacements."""
-    point = ["saturation", "inertia_number", "normal_stress_Pa"]
     replacements = with_paper(select(long, seed=1)[COLUMNS])
-    keys = figure_runs.set_index(point).index
-    replaced = keys.isin(replacements.set_index(point).index)
-    chosen = replacements[replacements.set_index(point).index.isin(keys)]
-    out = pd.concat([figure_runs[~replaced].assign(long_run=False), chosen.assign(long_run=True)])
-    return out[[*figure_runs.columns, "long_run"]].sort_values(point).reset_index(drop=True)
+    figure_points = figure_runs.set_index(AT_STRESS).index
+    long_points = replacements.set_index(AT_STRESS).index
+    out = pd.concat([figure_runs[~figure_points.isin(long_points)].assign(long_run=False),
+                     replacements[long_points.isin(figure_points)].assign(long_run=True)])
+    return out[[*figure_runs.columns, "long_run"]].sort_values(AT_STRESS).reset_index(drop=True)
 
 
 def table3_long(fig13: pd.DataFrame, fig13_long: pd.DataFrame) -> pd.DataFrame:

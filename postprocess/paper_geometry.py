@@ -17,8 +17,13 @@ COLUMNS = ["run_id", "saturation", "regime", "normal_stress_Pa", "inertia_number
            "bridges", "profile_nonlinearity", "strain", "converged", "wall_time_s", "git_commit"]
 
 
+def paper_cell(frame: pd.DataFrame, vary: tuple[str, ...] = ()) -> pd.DataFrame:
+    """The runs of the paper's geometry at the standard settings but for ``vary``."""
+    return campaign_runs(select(frame, cell="walls", case=2, n_z=1), vary=vary)
+
+
 def paper_runs(runs: Path) -> pd.DataFrame:
-    frame = select(campaign_runs(load_summaries(runs)), cell="walls", case=2, n_z=1)
+    frame = paper_cell(load_summaries(runs))
     return frame[COLUMNS].sort_values(["normal_stress_Pa", "saturation", "inertia_number"])
 
 
