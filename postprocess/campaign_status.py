@@ -11,7 +11,9 @@ The estimate for a row not finished is (steps still needed) x (wall time per ste
   (``RunParams.shear_rate``) and dt the time step of the finished runs (scaled by the row's
   ``dt_safety``);
 - the strain a run needs is the median strain at which finished runs of the same cell type stopped
-  (less the strain a started row has reached);
+  by the stopping rule (runs with min_strain < strain_limit), held between the row's own min_strain
+  and strain_limit; a started row that has passed that strain without stopping is given its
+  strain limit; the strain a started row has reached is subtracted;
 - the wall time per step is the median of finished runs of the same size (cell, case, n_z, grains)
   and wetness (dry, pendular or saturated), as they ran: on a busy machine it includes the share
   of the cores they had.
@@ -61,17 +63,24 @@ class CostModel:
         done = done.assign(seconds_per_step=done.wall_time_s / done.steps,
                            dt_per_safety=done.time_step_s / done.dt_safety)
         self.dt_per_safety = float(done.dt_per_safety.median())
-        self.strain = done.groupby("cell").strain.median().to_dict()
+        stop_strains = {}
         for _, run in done.iterrows():
             recorded = json.loads((runs / run.run_id / "params.json").read_text())
             params = RunParams.from_mapping({k: v for k, v in recorded.items() if k in FIELDS})
             self.time_per_step.setdefault(size_key(params), []).append(run.seconds_per_step)
+            if params.min_strain < params.strain_limit:
+                stop_strains.setdefault(params.cell, []).append(run.strain)
+        self.strain = {cell: float(pd.Series(s).median()) for cell, s in stop_strains.items()}
 
     def remaining_s(self, p: RunParams) -> float:
         per_step = self.time_per_step.get(size_key(p))
         if not per_step or p.cell not in self.strain:
             return float("nan")
-        strain_left = max(self.strain[p.cell] - self.strain_reached(p), 0.0)
+        reached = self.strain_reached(p)
+        needed = min(max(self.strain[p.cell], p.min_strain), p.strain_limit)
+        if reached >= needed:
+            needed = p.strain_limit
+        strain_left = max(needed - reached, 0.0)
         steps = strain_left / (p.shear_rate() * self.dt_per_safety * p.dt_safety)
         return steps * float(pd.Series(per_step).median())
 

@@ -73,3 +73,20 @@ def test_a_row_two_tables_share_counts_once_in_the_whole_campaign(tmp_path):
     assert (whole.rows, whole.done, whole.to_do) == (2, 1, 1)
     assert whole.wall_time_done_h == pytest.approx(100.0 / 3600)
     assert whole.estimate_to_do_h == pytest.approx(frame.loc["a", "estimate_to_do_h"])
+
+
+def test_a_row_needs_at_least_its_min_strain_and_a_started_row_past_the_median_its_limit(tmp_path):
+    finished(tmp_path, RunParams(inertia_number=0.01), steps=1000, wall=100.0, strain=5.0)
+    # a long run (min_strain = strain_limit) does not stop by the rule: not in the median
+    finished(tmp_path, RunParams(inertia_number=0.01, saturation=0.1, min_strain=10.0),
+             steps=1000, wall=100.0, strain=10.0)
+    model = CostModel(finished_runs(tmp_path), tmp_path)
+    row = RunParams(inertia_number=0.003)
+    per_strain = model.remaining_s(row) / 5.0
+    assert model.remaining_s(RunParams(inertia_number=0.003, min_strain=10.0)) == \
+        pytest.approx(10.0 * per_strain)
+    folder = tmp_path / row.identifier()
+    folder.mkdir()
+    (folder / "checkpoint.yade.gz").write_bytes(b"")
+    pd.DataFrame({"strain": [6.0, 7.0]}).to_csv(folder / "timeseries.csv", index=False)
+    assert model.remaining_s(row) == pytest.approx((10.0 - 7.0) * per_strain)
