@@ -20,6 +20,8 @@ tau/sigma against strain of the pairs that differ.
 """
 from __future__ import annotations
 
+import itertools
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -81,16 +83,14 @@ def table3_long(fig13: pd.DataFrame, fig13_long: pd.DataFrame) -> pd.DataFrame:
 
 
 def plot(pairs: pd.DataFrame, run_dirs, stem) -> None:
-    """Left: tau/sigma long / standard against I, one colour per S, one marker per stress, the
+    """Left: tau/sigma long / standard against I, coloured by S, one marker per stress, the
     error bar the two runs' standard errors combined. Right: the pairs that differ, tau/sigma
     against strain (solid: standard run, dotted: long run)."""
     differ = pairs[pairs.differ]
     fig = plt.figure(figsize=(12, 4.8), constrained_layout=True)
     left, right = fig.subfigures(1, 2, width_ratios=(1, 1.3))
     ax = left.subplots()
-    colours = dict(zip(sorted(pairs.saturation.unique()),
-                       plt.rcParams["axes.prop_cycle"].by_key()["color"]))
-    markers = dict(zip(sorted(pairs.normal_stress_Pa.unique()), "osD^"))
+    markers = dict(zip(sorted(pairs.normal_stress_Pa.unique()), itertools.cycle("osD^v")))
     for (S, sigma), group in pairs.groupby(["saturation", "normal_stress_Pa"]):
         ratio = group.friction_coefficient_ratio_long_to_standard
         err = ratio * np.hypot(group.friction_coefficient_stderr_long
@@ -98,11 +98,15 @@ def plot(pairs: pd.DataFrame, run_dirs, stem) -> None:
                                group.friction_coefficient_stderr_standard
                                / group.friction_coefficient_standard)
         ax.errorbar(group.inertia_number, ratio, yerr=err, ls="", marker=markers[sigma],
-                    color=colours[S], capsize=2, label=f"S = {100 * S:g} %, {sigma / 1e3:g} kPa")
+                    color=plt.cm.viridis(S), capsize=2)
+    for sigma, marker in markers.items():
+        ax.plot([], [], ls="", marker=marker, color="grey", label=f"{sigma / 1e3:g} kPa")
     ax.axhline(1.0, color="grey", lw=0.8)
     ax.set(xscale="log", xlabel="inertia number I", ylabel="tau/sigma: long run / standard run",
            title="Wall cell, case 2, n_z = 1: long runs (strain 10)")
-    ax.legend(fontsize=6, ncol=2)
+    ax.legend(fontsize=7)
+    left.colorbar(plt.cm.ScalarMappable(plt.Normalize(0.0, 100.0), "viridis"), ax=ax,
+                  label="saturation S (%)")
     if len(differ):
         columns = min(3, len(differ))
         axes = list(right.subplots(-(-len(differ) // columns), columns, sharex=True,
