@@ -90,6 +90,7 @@ def plot(pairs: pd.DataFrame, run_dirs, stem) -> None:
     fig = plt.figure(figsize=(12, 4.8), constrained_layout=True)
     left, right = fig.subfigures(1, 2, width_ratios=(1, 1.3))
     ax = left.subplots()
+    saturation_colour = plt.cm.ScalarMappable(plt.Normalize(0.0, 100.0), "viridis")
     markers = dict(zip(sorted(pairs.normal_stress_Pa.unique()), itertools.cycle("osD^v")))
     for (S, sigma), group in pairs.groupby(["saturation", "normal_stress_Pa"]):
         ratio = group.friction_coefficient_ratio_long_to_standard
@@ -98,15 +99,14 @@ def plot(pairs: pd.DataFrame, run_dirs, stem) -> None:
                                group.friction_coefficient_stderr_standard
                                / group.friction_coefficient_standard)
         ax.errorbar(group.inertia_number, ratio, yerr=err, ls="", marker=markers[sigma],
-                    color=plt.cm.viridis(S), capsize=2)
+                    color=saturation_colour.to_rgba(100 * S), capsize=2)
     for sigma, marker in markers.items():
         ax.plot([], [], ls="", marker=marker, color="grey", label=f"{sigma / 1e3:g} kPa")
     ax.axhline(1.0, color="grey", lw=0.8)
     ax.set(xscale="log", xlabel="inertia number I", ylabel="tau/sigma: long run / standard run",
            title="Wall cell, case 2, n_z = 1: long runs (strain 10)")
     ax.legend(fontsize=7)
-    left.colorbar(plt.cm.ScalarMappable(plt.Normalize(0.0, 100.0), "viridis"), ax=ax,
-                  label="saturation S (%)")
+    left.colorbar(saturation_colour, ax=ax, label="saturation S (%)")
     if len(differ):
         columns = min(3, len(differ))
         axes = list(right.subplots(-(-len(differ) // columns), columns, sharex=True,
