@@ -26,9 +26,9 @@ import pandas as pd  # noqa: E402
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider,  # noqa: E402
                   Matrix3, NewtonIntegrator, Vector3, pack, timing, utils)
 
-from capillary_law.materials import GrainMaterial  # noqa: E402
+from base.materials import GrainMaterial  # noqa: E402
 from capillary_law.yade_contact import contact_law, rayleigh_time_step  # noqa: E402
-from postprocess.provenance import write_with_provenance  # noqa: E402
+from base.provenance import write_with_provenance  # noqa: E402
 
 TIME_STEP_SAFETY = 0.3
 

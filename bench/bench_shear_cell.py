@@ -27,7 +27,7 @@ sys.path[:0] = [str(ROOT)]
 def measure(cell_type: str, case: int, n_z: int, n_grains: int, saturation: float, inertia: float,
             warmup: int, steps: int, verlet_dist: float | None = None) -> dict:
     """One measurement in this process (imports YADE)."""
-    from yade_scripts.run_params import RunParams
+    from base.run_params import RunParams
     from yade_scripts.shear_cell import CELL_TYPES  # puts YADE on sys.path
     from yade import O, InsertionSortCollider
     with tempfile.TemporaryDirectory() as tmp:
@@ -79,7 +79,7 @@ def main(argv=None) -> None:
                                  args.steps, args.verlet_dist)))
         return
     import pandas as pd
-    from postprocess.provenance import write_with_provenance
+    from base.provenance import write_with_provenance
     rows = []
     for threads in args.threads:
         for S in args.saturations:

@@ -2,10 +2,6 @@
 
 ``bridge`` holds the pure theory, ``water_forces`` what one saturation puts on the grains,
 ``capillary_tables`` the force tables that YADE's capillary engine reads, ``yade_contact`` the
-scene set-up (it imports YADE; the other modules do not), ``materials`` the material files.
+scene set-up (it imports YADE; the other modules do not). The saturation of the cubic cell
+(Eqs 3-4), S_crit and the materials are in the bottom package ``base``.
 """
-from .bridge import S_CRIT
-from .materials import GrainMaterial
-from .water_forces import WaterForces
-
-__all__ = ["S_CRIT", "GrainMaterial", "WaterForces"]

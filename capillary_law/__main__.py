@@ -10,7 +10,8 @@ import json
 import math
 import sys
 
-from .bridge import S_CRIT
+from base.saturation import S_CRIT
+
 from .water_forces import WaterForces
 
 ROWS = [  # key, label, unit, scale to the unit shown

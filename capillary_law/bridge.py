@@ -4,11 +4,8 @@ Pure functions, SI units, angles in radians unless a name ends in ``_deg``. ``ph
 filling angle of a bridge on a grain of radius ``R``; ``theta`` is the water-grain contact angle;
 ``psi`` is the water-air surface tension (the paper's psi_WA).
 
-The cubic cell of the paper's Fig. 5 holds twelve quarter bridges around a pore of volume
-``8 R^3 - (4/3) pi R^3``; its saturation (Eq. 4) does not depend on ``R`` nor on ``theta``.
-Neighbouring bridges meet at ``phi = 45 deg``, which defines the critical saturation
-``S_CRIT = S(45 deg) = 0.3414`` (the paper rounds it to 34.2 %). Above it the pore water is
-continuous, the capillary force vanishes and every grain feels buoyancy (Eqs 21-22).
+The bridge volume (Eq. 3), the saturation of the cubic cell (Eq. 4), S_crit and the regime of a
+saturation are in ``base.saturation``; this module inverts Eq. 4 and gives the forces.
 """
 from __future__ import annotations
 
@@ -16,10 +13,7 @@ import math
 
 from scipy.optimize import brentq
 
-PHI_CRIT = math.pi / 4.0
-"""Half filling angle at which the bridges of the cubic cell touch (paper zone D)."""
-
-DRY, PENDULAR, SATURATED = "dry", "pendular", "saturated"
+from base.saturation import PHI_CRIT, S_CRIT, bridge_volume, check_saturation, saturation
 
 
 def meniscus_radius(phi: float, R: float, theta: float) -> float:
@@ -33,30 +27,6 @@ def meniscus_radius(phi: float, R: float, theta: float) -> float:
             f"half filling angle {math.degrees(phi):.2f} deg + contact angle "
             f"{math.degrees(theta):.2f} deg >= 90 deg: the meniscus of Eq. 2 is not concave")
     return 2.0 * R * math.sin(phi / 2.0) ** 2 / math.cos(phi + theta)
-
-
-def bridge_volume(phi: float, R: float) -> float:
-    """Water volume of one bridge: a cylinder minus two spherical caps (Eq. 3)."""
-    c = math.cos(phi)
-    cylinder = math.pi * R**2 * math.sin(phi) ** 2 * 2.0 * R * (1.0 - c)
-    caps = 2.0 * math.pi / 3.0 * R**3 * (2.0 + c) * (1.0 - c) ** 2
-    return cylinder - caps
-
-
-def pore_volume(R: float) -> float:
-    """Pore volume of the cubic cell of side 2R: the cube less eight eighth-spheres (Eq. 4)."""
-    return 8.0 * R**3 - 4.0 / 3.0 * math.pi * R**3
-
-
-def saturation(phi: float) -> float:
-    """Saturation of the cubic cell, twelve quarter bridges over the pore (Eq. 4, Box I)."""
-    if not 0.0 <= phi <= PHI_CRIT:
-        raise ValueError(f"half filling angle {math.degrees(phi)!r} deg outside [0, 45] deg")
-    return 12.0 * bridge_volume(phi, 1.0) / 4.0 / pore_volume(1.0)
-
-
-S_CRIT = saturation(PHI_CRIT)
-"""Critical saturation, S(45 deg) = 0.34144 (paper: 34.2 %)."""
 
 
 def half_filling_angle(S: float) -> float:
@@ -109,16 +79,3 @@ def grain_volume(R: float) -> float:
 def buoyancy_force(R: float, rho_water: float, g: float) -> float:
     """Archimedes force on a submerged grain, V_p rho_w g (Eq. 10, A_particle read as the grain volume)."""
     return grain_volume(R) * rho_water * g
-
-
-def check_saturation(S: float) -> None:
-    if not (isinstance(S, (int, float)) and math.isfinite(S) and 0.0 <= S <= 1.0):
-        raise ValueError(f"saturation {S!r} outside [0, 1]")
-
-
-def regime(S: float) -> str:
-    """Water regime of a saturation: dry (S = 0), pendular (0 < S < S_crit), saturated (S >= S_crit)."""
-    check_saturation(S)
-    if S == 0.0:
-        return DRY
-    return PENDULAR if S < S_CRIT else SATURATED

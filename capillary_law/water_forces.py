@@ -11,8 +11,10 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
+from base import saturation
+from base.materials import GrainMaterial
+
 from . import bridge
-from .materials import GrainMaterial
 
 
 @dataclass(frozen=True)
@@ -41,15 +43,15 @@ class WaterForces:
                 raise ValueError(f"{name} {value!r} must be > 0")
         if not (math.isfinite(theta_deg) and 0.0 <= theta_deg < 90.0):
             raise ValueError(f"contact angle {theta_deg!r} deg outside [0, 90) deg")
-        state = bridge.regime(S)
+        state = saturation.regime(S)
         common = dict(saturation=S, regime=state, particle_radius_m=R,
                       contact_angle_deg=theta_deg, surface_tension_N_m=psi)
-        if state == bridge.SATURATED:
+        if state == saturation.SATURATED:
             return cls(**common, phi_deg=None, meniscus_radius_m=None, bridge_volume_m3=None,
                        laplace_pressure_Pa=None, pressure_force_N=0.0, tension_force_N=0.0,
                        capillary_force_N=0.0, rupture_distance_m=0.0,
                        buoyancy_force_N=bridge.buoyancy_force(R, rho_water, g))
-        if state == bridge.DRY:
+        if state == saturation.DRY:
             return cls(**common, phi_deg=0.0, meniscus_radius_m=0.0, bridge_volume_m3=0.0,
                        laplace_pressure_Pa=None, pressure_force_N=0.0, tension_force_N=0.0,
                        capillary_force_N=0.0, rupture_distance_m=0.0, buoyancy_force_N=0.0)
@@ -57,7 +59,7 @@ class WaterForces:
         phi = bridge.half_filling_angle(S)
         return cls(**common, phi_deg=math.degrees(phi),
                    meniscus_radius_m=bridge.meniscus_radius(phi, R, theta),
-                   bridge_volume_m3=bridge.bridge_volume(phi, R),
+                   bridge_volume_m3=saturation.bridge_volume(phi, R),
                    laplace_pressure_Pa=bridge.laplace_pressure(phi, R, theta, psi),
                    pressure_force_N=bridge.pressure_force(phi, R, theta, psi),
                    tension_force_N=bridge.tension_force(phi, R, theta, psi),

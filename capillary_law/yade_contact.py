@@ -33,9 +33,10 @@ from yade import (FrictMat, Ig2_Sphere_Sphere_ScGeom, InteractionLoop,
                   Law2_ScGeom_CapillaryPhys_Capillarity, Law2_ScGeom_MindlinPhys_Mindlin,
                   MatchMaker, Vector3)
 
-from . import bridge
+from base.materials import GrainMaterial
+from base.saturation import PENDULAR, SATURATED
+
 from .capillary_tables import write_tables
-from .materials import GrainMaterial
 from .water_forces import WaterForces
 
 TABLE_SUFFIX = ".rheometer"
@@ -94,7 +95,7 @@ def contact_law(material: GrainMaterial, saturation: float, table_dir: Path | No
     geometry = [Ig2_Sphere_Sphere_ScGeom()]
     law = YadeContactLaw(water=water, material=frict_material(material),
                          interaction_loop=InteractionLoop())
-    if water.regime == bridge.PENDULAR:
+    if water.regime == PENDULAR:
         if table_dir is None:
             raise ValueError("a pendular saturation needs a directory for the capillary tables")
         table_dir = Path(table_dir).resolve()
@@ -115,7 +116,7 @@ def contact_law(material: GrainMaterial, saturation: float, table_dir: Path | No
         law.interaction_loop = InteractionLoop(
             geometry, [Ip2_FrictMat_FrictMat_MindlinPhys(en=restitution, es=restitution)],
             [Law2_ScGeom_MindlinPhys_Mindlin()])
-        if water.regime == bridge.SATURATED:
+        if water.regime == SATURATED:
             down = Vector3(*gravity_direction).normalized()
             law.buoyancy = -water.buoyancy_force_N * down
     return law

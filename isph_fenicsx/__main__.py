@@ -17,7 +17,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from capillary_law.materials import MaterialError
+from base.materials import MaterialError
 
 from . import campaign, cases, plotting
 from .geometry import GeometryError

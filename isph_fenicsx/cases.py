@@ -11,10 +11,11 @@ from (0.10, 0.10) to (0.20, 0) m (45 degrees), i.e. the Fig. 15 column with its 
 """
 from __future__ import annotations
 
-from capillary_law.materials import GrainMaterial, read_material_file
+from base.materials import GrainMaterial, read_material_file
+from base.paper import PAPER_SATURATIONS
 
 from .geometry import Domain, rectangle_column, trapezoid_column
-from .rheology import PAPER_SATURATIONS, Regularisation, bulk_density, parse_rheology
+from .rheology import Regularisation, bulk_density, parse_rheology
 from .solver import CollapseConfig, ConfigError
 
 SLIP_LENGTH = 0.016          # m, Section 4.2.1

@@ -43,18 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: Table 3 of the paper: (A, B) of mu = A I^-B per saturation, and the dry law of Eq. (24).
-PAPER_POWER_LAWS = {
-    "paper-dry": (0.49, 0.936),
-    "paper-S10": (9e-4, 2.39),
-    "paper-S20": (4.2e-4, 2.58),
-    "paper-S30": (1.3e-4, 2.84),
-    "paper-saturated": (0.17, 0.85),
-}
-#: Saturation (fraction) each paper preset was fitted at; S >= S_crit = 34.2 % for "saturated".
-PAPER_SATURATIONS = {"paper-dry": 0.0, "paper-S10": 0.10, "paper-S20": 0.20, "paper-S30": 0.30,
-                     "paper-saturated": 0.342}
-
+from base.paper import PAPER_POWER_LAWS
 
 class RheologyError(ValueError):
     """A rheology specification that cannot be used."""

@@ -32,10 +32,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from capillary_law.bridge import S_CRIT
+from base.saturation import S_CRIT
 from postprocess.collect import load_summaries
-from postprocess.provenance import ROOT, write_with_provenance
-from yade_scripts.run_params import RunParams, read_table
+from base.provenance import ROOT, write_with_provenance
+from base.run_params import RunParams, read_table
 
 TABLES = ROOT / "yade_scripts" / "tables"
 FIELDS = {f.name for f in fields(RunParams)}

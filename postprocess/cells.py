@@ -17,7 +17,7 @@ import pandas as pd
 from postprocess import claims
 from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
 from postprocess.fits import fit_friction_law
-from postprocess.provenance import ROOT, write_with_provenance
+from base.provenance import ROOT, write_with_provenance
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
 
 RESULTS = ROOT / "results"

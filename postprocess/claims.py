@@ -12,7 +12,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from capillary_law.bridge import S_CRIT
+from base.saturation import S_CRIT
 
 MU, ERR = "apparent_viscosity_Pa_s", "apparent_viscosity_stderr_Pa_s"
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import pandas as pd
 
 from postprocess import claims
-from postprocess.provenance import ROOT, git_state
+from base.provenance import ROOT, git_state
 
 RESULTS = ROOT / "results"
 SOURCES = ("fig11.csv", "fig12.csv", "fig13.csv", "fig12_long.csv", "fig13_long.csv",

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from postprocess.provenance import ROOT, write_with_provenance
-from postprocess.steady_state import mean_profile, profile_nonlinearity
-from yade_scripts.run_params import DEFAULTS, OPTIONS
+from base.provenance import ROOT, write_with_provenance
+from base.steady_state import mean_profile, profile_nonlinearity
+from base.run_params import DEFAULTS, OPTIONS
 
 POINT = ["saturation", "inertia_number"]
 """The columns that name a point of the rheology at one normal stress."""

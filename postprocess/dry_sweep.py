@@ -16,7 +16,7 @@ import pandas as pd
 
 from postprocess.collect import campaign_runs, load_summaries, select
 from postprocess.fits import fit_power_law
-from postprocess.provenance import ROOT, write_with_provenance
+from base.provenance import ROOT, write_with_provenance
 from postprocess.rheometer_plots import (errorbar_series, figure_main, log_inertia, paper_law,
                                          save)
 

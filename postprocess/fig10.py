@@ -7,15 +7,16 @@ Cases 1-3 in the paper's one-grain-thick cell (n_z = 1). ``--collect`` rebuilds
 """
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from capillary_law.materials import GrainMaterial
+from base.dimensionless import shear_rate
+from base.paper import PAPER_NORMAL_STRESS_PA
+from base.materials import GrainMaterial
 from postprocess.collect import campaign_runs, load_summaries, select
-from postprocess.provenance import ROOT
+from base.provenance import ROOT
 from postprocess.rheometer_plots import (errorbar_series, figure_main, log_inertia, paper_law,
                                          save)
 
@@ -34,7 +35,9 @@ def collect(runs: Path) -> pd.DataFrame:
 
 def plot(frame: pd.DataFrame) -> None:
     m = GrainMaterial.load()
-    rate_of = lambda i: i * math.sqrt(1000.0 / m.particle_density_kg_m3) / m.particle_diameter_m  # noqa: E731
+    def rate_of(inertia):
+        return shear_rate(inertia, m.particle_diameter_m, PAPER_NORMAL_STRESS_PA,
+                          m.particle_density_kg_m3)
     fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
     for (case, group), marker in zip(frame.groupby("case"), "osd"):
         errorbar_series(ax, group, "shear_rate_1_s", "apparent_viscosity_Pa_s",

@@ -7,15 +7,15 @@ rebuilds ``results/fig11.csv`` (runs with the paper's law at their I and our rat
 """
 from __future__ import annotations
 
-import math
 
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from capillary_law.materials import GrainMaterial
+from base.dimensionless import shear_rate
+from base.materials import GrainMaterial
 from postprocess.collect import select
 from postprocess.paper_geometry import paper_runs, with_paper
-from postprocess.provenance import ROOT
+from base.provenance import ROOT
 from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law, save
 
 CSV = ROOT / "results" / "fig11.csv"
@@ -33,8 +33,8 @@ def plot(frame: pd.DataFrame) -> None:
         errorbar_series(ax, group, "shear_rate_1_s", "apparent_viscosity_Pa_s",
                         "apparent_viscosity_stderr_Pa_s", f"sigma = {sigma / 1e3:g} kPa",
                         marker="o", ls="-", color=colour)
-        scale = math.sqrt(sigma / m.particle_density_kg_m3) / m.particle_diameter_m
-        paper_law(ax, "paper-dry", log_inertia(1e-3, 0.2), lambda i, s=scale: i * s,
+        paper_law(ax, "paper-dry", log_inertia(1e-3, 0.2),
+                  lambda i, s=sigma: shear_rate(i, m.particle_diameter_m, s, m.particle_density_kg_m3),
                   label=f"paper Eq. 24 at {sigma / 1e3:g} kPa", color=colour, ls=":")
     ax.set(xscale="log", yscale="log", xlabel="shear rate V / L_y (1/s)",
            ylabel="apparent viscosity (Pa s)", title="Fig. 11: dry, case 2, n_z = 1")

@@ -10,10 +10,10 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from capillary_law.bridge import S_CRIT
+from base.saturation import S_CRIT
 from postprocess.collect import select
 from postprocess.paper_geometry import paper_runs, with_paper
-from postprocess.provenance import ROOT
+from base.provenance import ROOT
 from postprocess.rheometer_plots import errorbar_series, figure_main, save
 
 CSV = ROOT / "results" / "fig12.csv"

@@ -12,8 +12,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from postprocess.paper_geometry import paper_law_key, paper_runs, with_paper
-from postprocess.provenance import ROOT
+from base.paper import paper_law_key
+from postprocess.paper_geometry import paper_runs, with_paper
+from base.provenance import ROOT
 from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law, save
 
 CSV = ROOT / "results" / "fig13.csv"

@@ -18,9 +18,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from base import saturation  # noqa: E402
 from capillary_law import bridge  # noqa: E402
-from capillary_law.materials import GrainMaterial  # noqa: E402
-from postprocess.provenance import ROOT, write_with_provenance  # noqa: E402
+from base.materials import GrainMaterial  # noqa: E402
+from base.provenance import ROOT, write_with_provenance  # noqa: E402
 
 
 def fig6_table(material: GrainMaterial, points: int) -> pd.DataFrame:
@@ -29,8 +30,8 @@ def fig6_table(material: GrainMaterial, points: int) -> pd.DataFrame:
     rows = []
     for phi_deg in np.linspace(0.0, 45.0, points):
         phi = math.radians(phi_deg)
-        rows.append({"phi_deg": phi_deg, "saturation": bridge.saturation(phi),
-                     "bridge_volume_m3": bridge.bridge_volume(phi, R),
+        rows.append({"phi_deg": phi_deg, "saturation": saturation.saturation(phi),
+                     "bridge_volume_m3": saturation.bridge_volume(phi, R),
                      "capillary_force_N": bridge.capillary_force(phi, R, theta, psi),
                      "rupture_distance_m": bridge.rupture_distance(phi, R, theta)})
     return pd.DataFrame(rows)
@@ -39,9 +40,9 @@ def fig6_table(material: GrainMaterial, points: int) -> pd.DataFrame:
 def plot(table: pd.DataFrame, material: GrainMaterial, stem) -> None:
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
     left.plot(table.phi_deg, 100 * table.saturation, "k-")
-    left.axhline(100 * bridge.S_CRIT, color="0.5", ls="--", lw=0.8)
-    left.annotate(f"S_crit = {100 * bridge.S_CRIT:.2f} % (zone D; paper: 34.2 %)",
-                  (2, 100 * bridge.S_CRIT + 1))
+    left.axhline(100 * saturation.S_CRIT, color="0.5", ls="--", lw=0.8)
+    left.annotate(f"S_crit = {100 * saturation.S_CRIT:.2f} % (zone D; paper: 34.2 %)",
+                  (2, 100 * saturation.S_CRIT + 1))
     left.set(xlabel="half filling angle phi (deg)", ylabel="saturation S (%)", xlim=(0, 45),
              ylim=(0, 40), title=f"Eq. 4, theta = {material.contact_angle_deg:g} deg (zones E-I)")
     wet = table[table.saturation > 0]
@@ -75,7 +76,7 @@ def main(argv=None) -> None:
                           {"material": args.material, "points": args.points,
                            "contact_angle_deg": material.contact_angle_deg})
     print(f"fig6: {args.out_dir}/figures/fig6.png and .pdf, {args.out_dir}/results/fig6.csv "
-          f"(S_crit = {100 * bridge.S_CRIT:.3f} %)")
+          f"(S_crit = {100 * saturation.S_CRIT:.3f} %)")
 
 
 if __name__ == "__main__":

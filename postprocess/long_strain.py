@@ -28,10 +28,10 @@ import pandas as pd
 
 from postprocess.collect import POINT, load_summaries, paired, select
 from postprocess.paper_geometry import COLUMNS, paper_cell, with_paper
-from postprocess.provenance import ROOT, read_result, write_with_provenance
+from base.provenance import ROOT, read_result, write_with_provenance
 from postprocess.rheometer_plots import draw_strain_series, save
 from postprocess.table3 import table3
-from yade_scripts.run_params import DEFAULTS
+from base.run_params import DEFAULTS
 
 RESULTS = ROOT / "results"
 AT_STRESS = [*POINT, "normal_stress_Pa"]

@@ -3,11 +3,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
-from capillary_law.bridge import S_CRIT
-from isph_fenicsx.rheology import PAPER_POWER_LAWS
+from base.paper import paper_law_key, paper_viscosity
 from postprocess.collect import campaign_runs, load_summaries, select
 
 COLUMNS = ["run_id", "saturation", "regime", "normal_stress_Pa", "inertia_number",
@@ -25,24 +23,6 @@ def paper_cell(frame: pd.DataFrame, vary: tuple[str, ...] = ()) -> pd.DataFrame:
 def paper_runs(runs: Path) -> pd.DataFrame:
     frame = paper_cell(load_summaries(runs))
     return frame[COLUMNS].sort_values(["normal_stress_Pa", "saturation", "inertia_number"])
-
-
-def paper_law_key(saturation: float) -> str | None:
-    """The paper's law for a saturation: Eq. 24 dry, Table 3 at 10/20/30 % and S >= S_crit."""
-    if saturation >= S_CRIT:
-        return "paper-saturated"
-    return {0.0: "paper-dry", 0.1: "paper-S10", 0.2: "paper-S20", 0.3: "paper-S30"}.get(
-        round(saturation, 6))
-
-
-def paper_viscosity(saturation: float, inertia) -> np.ndarray:
-    """The paper's mu = A I^-B at ``inertia`` (NaN where the paper gives no law for S)."""
-    key = paper_law_key(saturation)
-    inertia = np.asarray(inertia, dtype=float)
-    if key is None:
-        return np.full_like(inertia, np.nan)
-    A, B = PAPER_POWER_LAWS[key]
-    return A * inertia ** -B
 
 
 def with_paper(frame: pd.DataFrame) -> pd.DataFrame:

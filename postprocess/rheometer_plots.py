@@ -10,9 +10,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from isph_fenicsx.rheology import PAPER_POWER_LAWS  # noqa: E402
-from postprocess.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
-from postprocess.steady_state import steady_part  # noqa: E402
+from base.paper import PAPER_POWER_LAWS  # noqa: E402
+from base.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
+from base.steady_state import steady_part  # noqa: E402
 
 
 UNCONVERGED = "open: not converged (strain limit)"

@@ -21,7 +21,7 @@ import pandas as pd
 
 from postprocess import long_strain
 from postprocess.collect import POINT, load_summaries, select
-from postprocess.provenance import ROOT, write_with_provenance
+from base.provenance import ROOT, write_with_provenance
 from postprocess.rheometer_plots import draw_strain_series, save
 
 RESULTS = ROOT / "results"

@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import pandas as pd
 
-from capillary_law.materials import GrainMaterial
+from base.materials import GrainMaterial
 from postprocess.collect import load_summaries
-from postprocess.provenance import ROOT, write_with_provenance
-from yade_scripts.run_params import read_table
+from base.provenance import ROOT, write_with_provenance
+from base.run_params import read_table
 
 TABLE = ROOT / "yade_scripts" / "tables" / "stiffness_check.table"
 CSV = ROOT / "results" / "stiffness_check.csv"

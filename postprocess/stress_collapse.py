@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from postprocess.fits import fit_power_law  # noqa: E402
-from postprocess.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
+from base.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
 from postprocess.rheometer_plots import save  # noqa: E402
 from postprocess.table3 import fit_saturation, log_residuals  # noqa: E402
 

@@ -17,12 +17,11 @@ import json
 import numpy as np
 import pandas as pd
 
-from capillary_law.materials import GrainMaterial
-from isph_fenicsx.rheology import PAPER_POWER_LAWS
+from base.materials import GrainMaterial
+from base.paper import PAPER_POWER_LAWS, paper_law_key
 from postprocess.fits import (cohesive_friction_law, fit_cohesive_friction_law, fit_friction_law,
                               fit_power_law, friction_law)
-from postprocess.paper_geometry import paper_law_key
-from postprocess.provenance import ROOT, provenance, read_result, write_with_provenance
+from base.provenance import ROOT, provenance, read_result, write_with_provenance
 
 RESULTS = ROOT / "results"
 

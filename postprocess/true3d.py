@@ -18,9 +18,9 @@ import pandas as pd
 
 from postprocess import claims
 from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
-from postprocess.provenance import ROOT, read_result, write_with_provenance
+from base.provenance import ROOT, read_result, write_with_provenance
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
-from yade_scripts.run_params import read_table
+from base.run_params import read_table
 
 RESULTS = ROOT / "results"
 CSV = RESULTS / "true3d.csv"

@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from base import saturation
 from capillary_law import bridge
 from capillary_law.water_forces import WaterForces
 
@@ -15,14 +16,14 @@ def test_critical_saturation_is_s_of_45_degrees():
     c = 1 / math.sqrt(2)
     expected = 3 * (math.pi * 0.5 * 2 * (1 - c) - 2 * math.pi / 3 * (2 + c) * (1 - c) ** 2) \
         / (8 - 4 * math.pi / 3)
-    assert bridge.S_CRIT == pytest.approx(expected, rel=1e-14)
-    assert bridge.S_CRIT == pytest.approx(0.341440, abs=5e-6)
-    assert round(100 * bridge.S_CRIT, 1) == pytest.approx(34.1)  # the paper rounds to 34.2 %
+    assert saturation.S_CRIT == pytest.approx(expected, rel=1e-14)
+    assert saturation.S_CRIT == pytest.approx(0.341440, abs=5e-6)
+    assert round(100 * saturation.S_CRIT, 1) == pytest.approx(34.1)  # the paper rounds to 34.2 %
 
 
 def test_saturation_is_zero_without_bridge_and_increases_with_phi():
-    phis = np.linspace(0, bridge.PHI_CRIT, 400)
-    s = np.array([bridge.saturation(p) for p in phis])
+    phis = np.linspace(0, saturation.PHI_CRIT, 400)
+    s = np.array([saturation.saturation(p) for p in phis])
     assert s[0] == 0.0
     assert np.all(np.diff(s) > 0)
 
@@ -30,15 +31,15 @@ def test_saturation_is_zero_without_bridge_and_increases_with_phi():
 def test_saturation_does_not_depend_on_grain_size():
     phi = math.radians(30)
     for radius in (1e-5, 1e-3, 1.0):
-        s = 3 * bridge.bridge_volume(phi, radius) / bridge.pore_volume(radius)
-        assert s == pytest.approx(bridge.saturation(phi), rel=1e-12)
+        s = 3 * saturation.bridge_volume(phi, radius) / saturation.pore_volume(radius)
+        assert s == pytest.approx(saturation.saturation(phi), rel=1e-12)
 
 
 @pytest.mark.parametrize("S", [1e-6, 0.02, 0.1, 0.2, 0.3, 0.34])
 def test_inverse_round_trip(S):
     phi = bridge.half_filling_angle(S)
-    assert 0 < phi < bridge.PHI_CRIT
-    assert bridge.saturation(phi) == pytest.approx(S, rel=1e-10, abs=0)
+    assert 0 < phi < saturation.PHI_CRIT
+    assert saturation.saturation(phi) == pytest.approx(S, rel=1e-10, abs=0)
 
 
 def test_inverse_refuses_saturated_and_out_of_range():
@@ -70,7 +71,7 @@ def test_vanishing_bridge_limits():
     assert bridge.tension_force(phi, R, THETA, PSI) < 1e-4 * bridge.pressure_force(phi, R, THETA, PSI)
     # V_W ~ pi R^3 phi^4 - pi R^3 phi^4 / 2 for small phi (cylinder minus caps, leading order);
     # phi = 1e-3 keeps 1 - cos(phi) clear of round-off.
-    ratio = bridge.bridge_volume(1e-3, R) / (math.pi * R**3 * 1e-3**4 / 2)
+    ratio = saturation.bridge_volume(1e-3, R) / (math.pi * R**3 * 1e-3**4 / 2)
     assert ratio == pytest.approx(1.0, rel=1e-5)
 
 
@@ -83,7 +84,7 @@ def test_tension_term_for_perfect_wetting():
 def test_rupture_distance_takes_theta_in_radians():
     phi = math.radians(30)
     assert bridge.rupture_distance(phi, R, THETA) == pytest.approx(
-        bridge.bridge_volume(phi, R) ** (1 / 3) * (1 + math.pi / 12), rel=1e-14)
+        saturation.bridge_volume(phi, R) ** (1 / 3) * (1 + math.pi / 12), rel=1e-14)
 
 
 def test_convex_meniscus_is_refused():
@@ -97,10 +98,10 @@ def test_buoyancy_is_weight_of_displaced_water():
 
 
 @pytest.mark.parametrize("S, expected", [(0.0, "dry"), (1e-9, "pendular"), (0.3, "pendular"),
-                                          (bridge.S_CRIT, "saturated"), (0.5, "saturated"),
+                                          (saturation.S_CRIT, "saturated"), (0.5, "saturated"),
                                           (1.0, "saturated")])
 def test_regimes(S, expected):
-    assert bridge.regime(S) == expected
+    assert saturation.regime(S) == expected
 
 
 def test_regime_forces():

@@ -6,6 +6,7 @@ import sys
 
 import pytest
 
+from base import saturation
 from capillary_law import bridge
 from tests.conftest import ROOT
 
@@ -26,7 +27,7 @@ def test_json_pendular():
     assert KEYS <= d.keys()
     assert d["regime"] == "pendular"
     phi = math.radians(d["phi_deg"])
-    assert bridge.saturation(phi) == pytest.approx(0.1, rel=1e-10)
+    assert saturation.saturation(phi) == pytest.approx(0.1, rel=1e-10)
     assert d["capillary_force_N"] == pytest.approx(d["pressure_force_N"] + d["tension_force_N"])
     assert d["capillary_force_N"] == pytest.approx(
         bridge.capillary_force(phi, 0.5e-3, math.radians(30), 0.0728), rel=1e-12)

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from postprocess.campaign_status import CostModel, finished_runs, status
-from yade_scripts.run_params import RunParams
+from base.run_params import RunParams
 
 DT = 5.85e-6
 RATE_PER_I = math.sqrt(1000.0 / 2660.0) / 1e-3  # gamma_dot / I at sigma = 1 kPa, Table 1 grains

@@ -4,9 +4,9 @@ import math
 
 import pytest
 
-from capillary_law.materials import MATERIALS_DIR
-from yade_scripts.cell_geometry import CellGeometry
-from yade_scripts.run_params import RunParams, RunParamsError
+from base.materials import MATERIALS_DIR
+from base.cell_geometry import CellGeometry
+from base.run_params import RunParams, RunParamsError
 
 D = 1e-3
 

@@ -7,7 +7,7 @@ import pytest
 pytest.importorskip("yade")
 from yade import O, utils  # noqa: E402
 from yade_scripts import shear_cell  # noqa: E402
-from yade_scripts.run_params import RunParams  # noqa: E402
+from base.run_params import RunParams  # noqa: E402
 
 QUICK = dict(cell="periodic", n_grains=400, inertia_number=0.05, strain_limit=2.0, min_strain=2.0)
 

@@ -1,7 +1,7 @@
 """Every committed run's steady-state numbers can be traced to its committed time series.
 
 ``summary.json`` holds the statistics a run computed at its end (``shear_cell.summarise``);
-recomputing them from the run's ``timeseries.csv`` with ``postprocess.steady_state`` must give the
+recomputing them from the run's ``timeseries.csv`` with ``base.steady_state`` must give the
 same values, so the campaign's figures and fits rest on the window means kept in the repository.
 """
 import json
@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from postprocess.steady_state import steady_state
+from base.steady_state import steady_state
 from yade_scripts.shear_cell import WINDOWS_PER_CHUNK
 from tests.conftest import ROOT
 

@@ -7,7 +7,7 @@ import pytest
 
 pytest.importorskip("yade")
 from yade_scripts import shear_cell  # noqa: E402
-from yade_scripts.run_params import RunParams, RunParamsError, read_table  # noqa: E402
+from base.run_params import RunParams, RunParamsError, read_table  # noqa: E402
 
 QUICK = dict(case=1, inertia_number=0.05, strain_limit=3.0, min_strain=3.0)
 

@@ -3,7 +3,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from postprocess.steady_state import batch_means, steady_state, mean_profile, profile_nonlinearity
+from base.steady_state import batch_means, steady_state, mean_profile, profile_nonlinearity
 
 
 def test_batch_means_recovers_the_error_of_white_noise():

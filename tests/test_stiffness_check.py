@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from postprocess.stiffness_check import TABLE, dimensionless_numbers
-from yade_scripts.run_params import RunParams, read_table
+from base.run_params import RunParams, read_table
 
 
 def test_numbers_of_the_table1_sand_at_1_kPa():

@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from capillary_law.materials import GrainMaterial
-from capillary_law.bridge import S_CRIT
+from base.materials import GrainMaterial
+from base.saturation import S_CRIT
 
 pytest.importorskip("yade")
 from capillary_law.yade_contact import contact_law, rayleigh_time_step  # noqa: E402

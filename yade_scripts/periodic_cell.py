@@ -26,6 +26,7 @@ import pandas as pd
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, Matrix3,
                   NewtonIntegrator, PyRunner, Vector3, pack, utils)
 
+from base.dimensionless import shear_rate
 from yade_scripts.rheometer_cell import RheometerCell
 
 CLOUD_PACKING = 0.2
@@ -96,8 +97,8 @@ class PeriodicCell(RheometerCell):
         stress = -np.array(self.total_stress())  # compression positive
         if O.tags["phase"] == "preparation":
             m = self.material
-            rate = PREPARATION_INERTIA * math.sqrt(sigma / m.particle_density_kg_m3) \
-                / m.particle_diameter_m
+            rate = shear_rate(PREPARATION_INERTIA, m.particle_diameter_m, sigma,
+                              m.particle_density_kg_m3)
             pressure = np.trace(stress) / 3
             if abs(pressure / sigma - 1) < PREPARATION_TOLERANCE and utils.unbalancedForce() < 0.05:
                 self._start_shear()

@@ -17,8 +17,8 @@ import pandas as pd
 from yade import O, PyRunner, utils
 
 from capillary_law.yade_contact import contact_law, rayleigh_time_step
-from postprocess.steady_state import mean_profile
-from yade_scripts.run_params import WINDOW_STRAIN, RunParams
+from base.steady_state import mean_profile
+from base.run_params import WINDOW_STRAIN, RunParams
 
 SAMPLES_PER_WINDOW = 50
 """Stress samples averaged into one time-series row."""

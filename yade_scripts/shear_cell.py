@@ -34,11 +34,12 @@ import pandas as pd  # noqa: E402
 from yade import O  # noqa: E402
 
 from capillary_law.yade_contact import working_directory  # noqa: E402
-from postprocess.provenance import provenance, yade_version  # noqa: E402
-from postprocess.steady_state import steady_state  # noqa: E402
+from base.dimensionless import inertia_number  # noqa: E402
+from base.provenance import provenance, yade_version  # noqa: E402
+from base.steady_state import steady_state  # noqa: E402
 from yade_scripts.periodic_cell import PeriodicCell  # noqa: E402
 from yade_scripts.rheometer_cell import RheometerCell  # noqa: E402
-from yade_scripts.run_params import RunParams, RunParamsError, read_table  # noqa: E402
+from base.run_params import RunParams, RunParamsError, read_table  # noqa: E402
 from yade_scripts.wall_cell import WallCell  # noqa: E402
 
 WINDOWS_PER_CHUNK = 10
@@ -65,8 +66,9 @@ def summarise(cell: RheometerCell, wall_time: float, session_wall: float, steps_
     steady = series[series.strain >= tau.start_strain]
     rate = cell.shear_rate
     bulk_rate = cell.bulk_shear_rate(profiles, tau.start_strain)
-    inertia = lambda gd: gd * m.particle_diameter_m / math.sqrt(  # noqa: E731
-        p.normal_stress_Pa / m.particle_density_kg_m3)
+    def inertia(gd):
+        return inertia_number(gd, m.particle_diameter_m, p.normal_stress_Pa,
+                              m.particle_density_kg_m3)
     spheres = sum(1 for b in O.bodies if not b.isClump)
     water = cell.law.water
     return {

@@ -22,7 +22,7 @@ import pandas as pd  # noqa: E402
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider,  # noqa: E402
                   NewtonIntegrator, Vector3, utils)
 
-from capillary_law.materials import GrainMaterial  # noqa: E402
+from base.materials import GrainMaterial  # noqa: E402
 from capillary_law.yade_contact import contact_law  # noqa: E402
 
 TIME_STEP = 1e-6

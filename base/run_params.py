@@ -10,9 +10,10 @@ import math
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
-from capillary_law.materials import GrainMaterial, MaterialError
+from base import dimensionless
+from base.materials import GrainMaterial, MaterialError
 
-from yade_scripts.cell_geometry import TABLE2_CASES, CellGeometry
+from base.cell_geometry import TABLE2_CASES, CellGeometry
 
 
 WINDOW_STRAIN = 0.05
@@ -146,8 +147,8 @@ class RunParams:
         if self.wall_speed_m_s > 0:
             return self.wall_speed_m_s / self.geometry.height_y
         m = self.grain_material
-        return self.inertia_number * math.sqrt(self.normal_stress_Pa / m.particle_density_kg_m3) \
-            / m.particle_diameter_m
+        return dimensionless.shear_rate(self.inertia_number, m.particle_diameter_m,
+                                        self.normal_stress_Pa, m.particle_density_kg_m3)
 
     def wall_speed(self) -> float:
         """V: as given, or from the target inertia number, V = gamma_dot L_y."""
