@@ -80,6 +80,15 @@ class GrainMaterial:
         return 2.0 * self.particle_radius_m
 
     @property
+    def rayleigh_time_step_s(self) -> float:
+        """Rayleigh-wave time step pi R sqrt(rho/G) / (0.1631 nu + 0.8766), the Hertz stability
+        bound of a DEM time step (G the shear modulus)."""
+        nu = self.poisson_ratio
+        shear_modulus = self.youngs_modulus_Pa / (2.0 * (1.0 + nu))
+        return (math.pi * self.particle_radius_m
+                * math.sqrt(self.particle_density_kg_m3 / shear_modulus) / (0.1631 * nu + 0.8766))
+
+    @property
     def friction_coefficient(self) -> float:
         """Coulomb coefficient mu_C = tan(zeta) (paper, after Eq. 20)."""
         return math.tan(math.radians(self.friction_angle_deg))

@@ -7,10 +7,12 @@ columns of a yade-batch table. Every value is checked before a simulation starts
 from __future__ import annotations
 
 import math
+from functools import cached_property
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 from base import dimensionless
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.materials import GrainMaterial, MaterialError
 
 from base.cell_geometry import TABLE2_CASES, CellGeometry
@@ -20,6 +22,17 @@ WINDOW_STRAIN = 0.05
 """Shear strain per time-series row of a run."""
 MIN_WINDOWS = 20
 """A run reaches at least this many windows, so that its steady half holds enough samples."""
+SAMPLES_PER_WINDOW = 50
+"""Stress samples averaged into one time-series row (one a step in windows shorter than that)."""
+MIN_WINDOW_STEPS = 10
+"""Fewest time steps a window may span: a faster flow is out of the cell's reach at its time step."""
+
+
+def window_steps(shear_rate: float, time_step: float) -> tuple[int, int]:
+    """(steps between stress samples, steps per window) for windows of shear strain WINDOW_STRAIN."""
+    steps = round(WINDOW_STRAIN / shear_rate / time_step)
+    sample_every = max(1, steps // SAMPLES_PER_WINDOW)
+    return sample_every, sample_every * min(SAMPLES_PER_WINDOW, steps)
 
 
 CELLS = {"walls": ("lattice",), "periodic": ("random", "lattice")}
@@ -32,32 +45,25 @@ class RunParamsError(ValueError):
 
 @dataclass(frozen=True)
 class RunParams:
+    """One run's parameters; every one is described, with its unit, in ``HELP``."""
+
     saturation: float = 0.0
-    normal_stress_Pa: float = 1000.0
+    normal_stress_Pa: float = PAPER_NORMAL_STRESS_PA
     inertia_number: float = 0.0
-    """Target I = gamma_dot d / sqrt(sigma / rho_p); used when wall_speed_m_s is 0."""
     wall_speed_m_s: float = 0.0
-    """Top-wall speed V; when > 0 it is used and inertia_number must be 0."""
     case: int = 2
     n_z: int = 1
     strain_limit: float = 10.0
     min_strain: float = 3.0
-    """Shear strain (V t / L_y) before the steady-state test may stop the run."""
     target_rel_error: float = 0.03
-    """Stop once the steady shear stress has this relative standard error (and is steady)."""
     gravity: bool = True
     dt_safety: float = 0.3
-    """Time step as a fraction of the Rayleigh time step of the grains."""
     seed: int = 1
     max_wall_time_s: float = 0.0
-    """Stop with a checkpoint after this wall time (0: no limit); the next call resumes."""
     material: str = "table1_sand"
     cell: str = "walls"
-    """``walls`` (the paper's wall-driven cell) or ``periodic`` (the wall-free rheometer)."""
     n_grains: int = 1000
-    """Grains of the periodic cell (the wall cell counts them from case and n_z)."""
     packing: str = ""
-    """Initial packing: ``lattice`` (walls: the only one) or ``random`` (periodic: the default)."""
     out_dir: str = "runs"
     run_id: str = ""
 
@@ -114,13 +120,19 @@ class RunParams:
         if not isinstance(self.gravity, bool):
             bad("gravity", "must be True or False")
         try:
-            GrainMaterial.load(self.material)
+            self.grain_material
         except MaterialError as err:
             raise RunParamsError(f"material = {self.material!r}: {err}") from None
         object.__setattr__(self, "case", int(self.case))
         object.__setattr__(self, "n_z", int(self.n_z))
         object.__setattr__(self, "seed", int(self.seed))
         object.__setattr__(self, "n_grains", int(self.n_grains))
+        window = WINDOW_STRAIN / self.shear_rate() / self.time_step()
+        if window < MIN_WINDOW_STEPS:
+            drive = "inertia_number" if self.inertia_number > 0 else "wall_speed_m_s"
+            bad(drive, f"a window of shear strain {WINDOW_STRAIN:g} would span {window:.2g} time "
+                f"steps (at least {MIN_WINDOW_STEPS}): the flow is too fast for the time step "
+                f"(lower {drive} or dt_safety)")
 
     @classmethod
     def from_mapping(cls, values: dict) -> "RunParams":
@@ -134,8 +146,9 @@ class RunParams:
     def to_dict(self) -> dict:
         return asdict(self)
 
-    @property
+    @cached_property
     def grain_material(self) -> GrainMaterial:
+        """The material file's grains, read once."""
         return GrainMaterial.load(self.material)
 
     @property
@@ -149,6 +162,10 @@ class RunParams:
         m = self.grain_material
         return dimensionless.shear_rate(self.inertia_number, m.particle_diameter_m,
                                         self.normal_stress_Pa, m.particle_density_kg_m3)
+
+    def time_step(self) -> float:
+        """The DEM time step: dt_safety times the Rayleigh time step of the grains."""
+        return self.dt_safety * self.grain_material.rayleigh_time_step_s
 
     def wall_speed(self) -> float:
         """V: as given, or from the target inertia number, V = gamma_dot L_y."""
@@ -180,6 +197,35 @@ class RunParams:
                 for name in DEFAULTS if name not in NOT_PHYSICS and name in recorded
                 and recorded[name] != getattr(self, name)]
 
+
+
+HELP = {
+    "saturation": "water saturation S, a fraction: 0 dry, 0 < S < S_crit = 0.3414 pendular, "
+                  "S >= S_crit saturated",
+    "normal_stress_Pa": "applied normal stress sigma (Pa)",
+    "inertia_number": "target inertia number I = gamma_dot d / sqrt(sigma / rho_p); give it or "
+                      "wall_speed_m_s",
+    "wall_speed_m_s": "top-wall speed V (m/s, wall cell only); give it or inertia_number",
+    "case": "Table 2 case of the wall cell: 1, 2 or 3 (25x12, 50x25, 100x50 grains)",
+    "n_z": "grain layers of the wall cell across the neutral direction z (1: the paper's cell)",
+    "strain_limit": "shear strain gamma_dot t at which a run stops at the latest",
+    "min_strain": "shear strain before the steady-state rule may stop the run",
+    "target_rel_error": "stop once the steady shear stress is steady with this relative "
+                        "standard error",
+    "gravity": "gravity along -y on the wall cell's specimen (the periodic cell has none)",
+    "dt_safety": "time step as a fraction of the grains' Rayleigh time step",
+    "seed": "random seed of the initial state",
+    "max_wall_time_s": "pause with a checkpoint after this wall time (s; 0: no limit); "
+                       "the same command resumes",
+    "material": "material file: a name in materials/ or a path to a .toml file",
+    "cell": "walls (the paper's wall-driven cell) or periodic (the wall-free rheometer)",
+    "n_grains": "grains of the periodic cell (the wall cell counts them from case and n_z)",
+    "packing": "initial packing: lattice (walls: the only one) or random (periodic: the "
+               "default)",
+    "out_dir": "folder of the run folders",
+    "run_id": "run folder name (default: built from the parameters)",
+}
+"""The description and unit of each parameter (the command line's --help)."""
 
 DEFAULTS = {f.name: f.default for f in fields(RunParams)}
 NOT_PHYSICS = ("max_wall_time_s", "out_dir", "run_id")

@@ -87,3 +87,29 @@ def profile_nonlinearity(profile, shear_rate: float) -> float:
     y, vx = profile.y.to_numpy(), profile.vx.to_numpy()
     residual = vx - np.polyval(np.polyfit(y, vx, 1), y)
     return float(np.sqrt(np.mean(residual ** 2)) / (shear_rate * (y.max() - y.min())))
+
+
+def series_statistics(series, normal_stress_Pa: float, shear_rate: float,
+                      target_rel_error: float) -> dict:
+    """The steady-state numbers of a run's summary.json that follow from its time series alone
+    (columns step, strain, shear_stress_Pa, normal_stress_Pa, packing_fraction,
+    coordination_number, bridges): means over the steady part with batch-means errors, tau/sigma
+    with sigma the applied ``normal_stress_Pa``, the apparent viscosity tau / ``shear_rate``,
+    and the stopping test at ``target_rel_error``."""
+    tau = steady_state(series.strain, series.shear_stress_Pa)
+    sigma = steady_state(series.strain, series.normal_stress_Pa)
+    steady = series[series.strain >= tau.start_strain]
+    return {
+        "shear_stress_Pa": tau.mean, "shear_stress_stderr_Pa": tau.stderr,
+        "friction_coefficient": tau.mean / normal_stress_Pa,
+        "friction_coefficient_stderr": tau.stderr / normal_stress_Pa,
+        "apparent_viscosity_Pa_s": tau.mean / shear_rate,
+        "apparent_viscosity_stderr_Pa_s": tau.stderr / shear_rate,
+        "measured_normal_stress_Pa": sigma.mean, "measured_normal_stress_stderr_Pa": sigma.stderr,
+        "packing_fraction": float(steady.packing_fraction.mean()),
+        "coordination_number": float(steady.coordination_number.mean()),
+        "bridges": float(steady.bridges.mean()),
+        "steady_from_strain": tau.start_strain, "strain": float(series.strain.iloc[-1]),
+        "steady": tau.is_steady, "shear_stress_rel_error": tau.rel_error,
+        "converged": tau.converged(target_rel_error), "steps": int(series.step.iloc[-1]),
+    }

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import statistics
 import sys
 import tempfile
@@ -19,15 +18,15 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path[:0] = [str(ROOT), "/usr/lib/x86_64-linux-gnu/yade-double/py"]
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one thread a job unless told otherwise
+sys.path[:0] = [str(ROOT)]
 
+import capillary_law.yade_env  # noqa: E402,F401  (before yade: its path, quiet import)
 import pandas as pd  # noqa: E402
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider,  # noqa: E402
                   Matrix3, NewtonIntegrator, Vector3, pack, timing, utils)
 
 from base.materials import GrainMaterial  # noqa: E402
-from capillary_law.yade_contact import contact_law, rayleigh_time_step  # noqa: E402
+from capillary_law.yade_contact import contact_law  # noqa: E402
 from base.provenance import write_with_provenance  # noqa: E402
 
 TIME_STEP_SAFETY = 0.3
@@ -43,7 +42,7 @@ def build(material, saturation, table_dir, positions, cell_size):
         O.bodies.append(utils.sphere(center, material.particle_radius_m, material=law.material))
     O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
                  law.interaction_loop, *law.after_interactions, NewtonIntegrator(damping=0.0)]
-    O.dt = TIME_STEP_SAFETY * rayleigh_time_step(material)
+    O.dt = TIME_STEP_SAFETY * material.rayleigh_time_step_s
     return law
 
 
@@ -115,7 +114,7 @@ def main(argv=None):
         rate = statistics.median(group.particle_steps_per_s)
         print(f"{S:6.2f} {rate:24.4g} {dry / rate:12.3f} {int(group.real_interactions.median()):13d}")
     write_with_provenance(frame, args.out, vars(args) | {"out": str(args.out)},
-                          time_step_s=TIME_STEP_SAFETY * rayleigh_time_step(material))
+                          time_step_s=TIME_STEP_SAFETY * material.rayleigh_time_step_s)
 
 
 if __name__ == "__main__":

@@ -28,7 +28,7 @@ def measure(cell_type: str, case: int, n_z: int, n_grains: int, saturation: floa
             warmup: int, steps: int, verlet_dist: float | None = None) -> dict:
     """One measurement in this process (imports YADE)."""
     from base.run_params import RunParams
-    from yade_scripts.shear_cell import CELL_TYPES  # puts YADE on sys.path
+    from yade_scripts.runner import CELL_TYPES  # imports YADE
     from yade import O, InsertionSortCollider
     with tempfile.TemporaryDirectory() as tmp:
         params = RunParams(cell=cell_type, case=case, n_z=n_z, n_grains=n_grains,
@@ -38,7 +38,7 @@ def measure(cell_type: str, case: int, n_z: int, n_grains: int, saturation: floa
         O.reset()
         cell.build()
         cell.apply_loads()
-        cell.register()
+        cell.activate()
         collider = next(e for e in O.engines if isinstance(e, InsertionSortCollider))
         if verlet_dist is not None:
             collider.verletDist = verlet_dist

@@ -22,6 +22,8 @@ Contact behaviour, all in C++:
 """
 from __future__ import annotations
 
+import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet import)
+
 import math
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -40,14 +42,6 @@ from .capillary_tables import write_tables
 from .water_forces import WaterForces
 
 TABLE_SUFFIX = ".rheometer"
-
-
-def rayleigh_time_step(material: GrainMaterial) -> float:
-    """Rayleigh-wave time step pi R sqrt(rho/G) / (0.1631 nu + 0.8766), the Hertz stability bound."""
-    nu = material.poisson_ratio
-    shear_modulus = material.youngs_modulus_Pa / (2.0 * (1.0 + nu))
-    return (math.pi * material.particle_radius_m
-            * math.sqrt(material.particle_density_kg_m3 / shear_modulus) / (0.1631 * nu + 0.8766))
 
 
 def frict_material(material: GrainMaterial, label: str = "grains") -> FrictMat:

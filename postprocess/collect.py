@@ -11,13 +11,12 @@ committed, is absent).
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import pandas as pd
 
+from base import run_folder
 from base.provenance import ROOT, write_with_provenance
-from base.steady_state import mean_profile, profile_nonlinearity
 from base.run_params import DEFAULTS, OPTIONS
 
 POINT = ["saturation", "inertia_number"]
@@ -29,29 +28,9 @@ records them in its provenance."""
 
 
 def load_summaries(runs_dir: Path) -> pd.DataFrame:
-    rows = []
-    for path in sorted(Path(runs_dir).glob("*/summary.json")):
-        summary = json.loads(path.read_text())
-        prov = summary.pop("provenance", {})
-        summary["git_commit"] = prov.get("git_commit")
-        summary["yade_version"] = prov.get("yade_version")
-        summary["date_utc"] = prov.get("date_utc")
-        parameters = prov.get("parameters", {})
-        for name in STANDARD_SETTINGS:
-            summary.setdefault(name, parameters.get(name))
-        summary["profile_nonlinearity"] = steady_profile_nonlinearity(path.parent, summary)
-        rows.append(summary)
-    if not rows:
-        raise SystemExit(f"no run summaries under {runs_dir}/*/summary.json")
-    return pd.DataFrame(rows)
-
-
-def steady_profile_nonlinearity(run_dir: Path, summary: dict) -> float:
-    profiles = run_dir / "profiles.csv"
-    if not profiles.exists():
-        return float("nan")
-    profile = mean_profile(pd.read_csv(profiles), summary["steady_from_strain"])
-    return profile_nonlinearity(profile, summary["shear_rate_1_s"])
+    """The finished runs under ``runs_dir``, one row each (``base.run_folder.load_summaries``),
+    with the standard settings filled in from the provenance where a summary lacks them."""
+    return run_folder.load_summaries(runs_dir, tuple(STANDARD_SETTINGS))
 
 
 def campaign_runs(frame: pd.DataFrame, vary: tuple[str, ...] = ()) -> pd.DataFrame:

@@ -6,7 +6,7 @@ import pytest
 
 pytest.importorskip("yade")
 from yade import O, utils  # noqa: E402
-from yade_scripts import shear_cell  # noqa: E402
+from yade_scripts import runner  # noqa: E402
 from base.run_params import RunParams  # noqa: E402
 
 QUICK = dict(cell="periodic", n_grains=400, inertia_number=0.05, strain_limit=2.0, min_strain=2.0)
@@ -15,7 +15,7 @@ QUICK = dict(cell="periodic", n_grains=400, inertia_number=0.05, strain_limit=2.
 @pytest.fixture(scope="module")
 def dry(tmp_path_factory):
     p = RunParams(**QUICK, out_dir=str(tmp_path_factory.mktemp("periodic")))
-    summary = shear_cell.run(p, quiet=True)
+    summary = runner.run(p, quiet=True)
     series = pd.read_csv(f"{p.out_dir}/{p.identifier()}/timeseries.csv")
     return p, summary, series
 
@@ -44,21 +44,21 @@ def test_bookkeeping(dry):
 def test_wet_contacts_carry_more_than_sigma(tmp_path):
     p = RunParams(**{**QUICK, "saturation": 0.1, "strain_limit": 1.0, "min_strain": 1.0},
                   out_dir=str(tmp_path))
-    s = shear_cell.run(p, quiet=True)
+    s = runner.run(p, quiet=True)
     assert s["bridges"] > 0
     # the servo holds contact plus capillary stress at sigma, so the contacts alone carry more
     contact = -utils.getStress()[1, 1]
     capillary = utils.getCapillaryStress(0, True)[1, 1]
     assert capillary > 0 and contact > p.normal_stress_Pa
-    assert O.tags["phase"] == "shear"
+    assert "shear_start_time" in O.tags.keys()
 
 
 def test_saturated_cell_without_gravity_has_no_body_force(tmp_path):
     """Buoyancy answers gravity; in the gravity-free periodic cell it must not push the grains."""
     p = RunParams(**{**QUICK, "saturation": 0.5, "strain_limit": 1.0, "min_strain": 1.0},
                   out_dir=str(tmp_path))
-    s = shear_cell.run(p, quiet=True)
-    assert s["regime"] == "saturated" and s["buoyancy_force_N"] > 0
+    s = runner.run(p, quiet=True)
+    assert s["regime"] == "saturated" and s["buoyancy_force_N"] == 0.0  # recorded as applied
     grains = [b for b in O.bodies if b.dynamic]
     # a buoyancy left on accelerates them all at (rho_w / rho_p) g: 0.04 m/s by the end here
     mean_vy = sum(b.state.vel[1] for b in grains) / len(grains)

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from base.steady_state import steady_state
-from yade_scripts.shear_cell import WINDOWS_PER_CHUNK
+from yade_scripts.runner import WINDOWS_PER_CHUNK
 from tests.conftest import ROOT
 
 SUMMARIES = sorted((ROOT / "runs").glob("*/summary.json"))

@@ -6,7 +6,8 @@ import pandas as pd
 import pytest
 
 pytest.importorskip("yade")
-from yade_scripts import shear_cell  # noqa: E402
+from yade_scripts import runner  # noqa: E402
+from base.run_folder import RunFolderError  # noqa: E402
 from base.run_params import RunParams, RunParamsError, read_table  # noqa: E402
 
 QUICK = dict(case=1, inertia_number=0.05, strain_limit=3.0, min_strain=3.0)
@@ -19,7 +20,7 @@ def quick(tmp, **extra):
 @pytest.fixture(scope="module")
 def dry_run(tmp_path_factory):
     params = quick(tmp_path_factory.mktemp("runs"))
-    summary = shear_cell.run(params, quiet=True)
+    summary = runner.run(params, quiet=True)
     run_dir = tmp_path_factory.getbasetemp() / params.out_dir / params.identifier()
     return params, summary, pd.read_csv(run_dir / "timeseries.csv")
 
@@ -56,7 +57,7 @@ def test_summary_is_consistent(dry_run):
 def test_same_seed_same_result_other_seed_other_result(tmp_path):
     def series(seed, sub):
         p = quick(tmp_path / sub, seed=seed, strain_limit=1.0, min_strain=1.0)
-        shear_cell.run(p, quiet=True)
+        runner.run(p, quiet=True)
         return pd.read_csv(tmp_path / sub / p.identifier() / "timeseries.csv")
     a, b, c = series(7, "a"), series(7, "b"), series(8, "c")
     pd.testing.assert_frame_equal(a, b)
@@ -66,11 +67,11 @@ def test_same_seed_same_result_other_seed_other_result(tmp_path):
 def test_interrupted_run_resumes_where_it_stopped(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # a relative output folder, as yade-batch tables give
     p = quick("runs", strain_limit=1.5, min_strain=1.5, max_wall_time_s=1e-3)
-    first = shear_cell.run(p, quiet=True)
+    first = runner.run(p, quiet=True)
     run_dir = tmp_path / "runs" / p.identifier()
     assert first["interrupted"] and (run_dir / "checkpoint.yade.gz").exists()
     assert not (run_dir / "summary.json").exists()
-    while "interrupted" in shear_cell.run(p, quiet=True):
+    while "interrupted" in runner.run(p, quiet=True):
         pass
     summary = json.loads((run_dir / "summary.json").read_text())
     series = pd.read_csv(run_dir / "timeseries.csv")
@@ -81,12 +82,12 @@ def test_interrupted_run_resumes_where_it_stopped(tmp_path, monkeypatch):
     assert not (run_dir / "checkpoint.yade.gz").exists()
     assert summary["strain"] == pytest.approx(1.5, abs=0.05)
     # a finished run is not run again
-    assert shear_cell.run(p, quiet=True)["wall_time_s"] == summary["wall_time_s"]
+    assert runner.run(p, quiet=True)["wall_time_s"] == summary["wall_time_s"]
 
 
 def test_wet_run_has_liquid_bridges(tmp_path):
     p = quick(tmp_path, saturation=0.1, strain_limit=1.0, min_strain=1.0)
-    s = shear_cell.run(p, quiet=True)
+    s = runner.run(p, quiet=True)
     assert s["regime"] == "pendular" and s["bridges"] > 0
     assert s["capillary_force_N"] == pytest.approx(3.0623e-4, rel=1e-4)
 
@@ -112,9 +113,9 @@ def test_a_run_folder_held_by_a_live_process_is_skipped(tmp_path):
     run_dir = tmp_path / p.identifier()
     run_dir.mkdir(parents=True)
     (run_dir / "lock").write_text(str(os.getppid()))  # a live process that is not us
-    assert shear_cell.run(p, quiet=True) == {"run_id": p.identifier(), "skipped": True}
+    assert runner.run(p, quiet=True) == {"run_id": p.identifier(), "skipped": True}
     (run_dir / "lock").write_text("999999999")  # a dead one: the lock is taken over
-    assert shear_cell.run(p, quiet=True)["n_particles"] == 300
+    assert runner.run(p, quiet=True)["n_particles"] == 300
     assert not (run_dir / "lock").exists()
 
 
@@ -123,6 +124,6 @@ def test_a_folder_that_holds_other_physics_is_refused_before_anything_is_written
     run_dir = tmp_path / "shared"
     run_dir.mkdir(parents=True)
     (run_dir / "params.json").write_text(json.dumps({**held.to_dict(), "gravity": False}))
-    with pytest.raises(RunParamsError, match="gravity = False"):
-        shear_cell.run(held, quiet=True)
+    with pytest.raises(RunFolderError, match="gravity = False"):
+        runner.run(held, quiet=True)
     assert sorted(p.name for p in run_dir.iterdir()) == ["params.json"]

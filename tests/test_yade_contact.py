@@ -8,7 +8,7 @@ from base.materials import GrainMaterial
 from base.saturation import S_CRIT
 
 pytest.importorskip("yade")
-from capillary_law.yade_contact import contact_law, rayleigh_time_step  # noqa: E402
+from capillary_law.yade_contact import contact_law  # noqa: E402
 from yade_scripts.two_grain import TIME_STEP as DT, build_pair, drive  # noqa: E402
 
 MAT = GrainMaterial.load("table1_sand")
@@ -77,7 +77,7 @@ def test_grain_resting_on_a_grain_weighs_its_buoyant_weight(omega, tmp_path, S, 
     a, b = build_pair(omega, law, R, gap=0.0, gravity=(-g, 0, 0), second_fixed=False)
     law.apply_buoyancy(omega, [b])
     omega.engines[-1].damping = 0.4
-    omega.dt = 0.5 * rayleigh_time_step(MAT)
+    omega.dt = 0.5 * MAT.rayleigh_time_step_s
     omega.run(40000, True)
     assert omega.bodies[b].state.vel.norm() < 1e-6
     weight = 4 / 3 * math.pi * R**3 * net_density * g

@@ -18,8 +18,9 @@ force on the grains).
 """
 from __future__ import annotations
 
+import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet import)
+
 import math
-import sys
 
 import numpy as np
 import pandas as pd
@@ -27,7 +28,7 @@ from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, Matr
                   NewtonIntegrator, PyRunner, Vector3, pack, utils)
 
 from base.dimensionless import shear_rate
-from yade_scripts.rheometer_cell import RheometerCell
+from yade_scripts.rheometer_cell import RheometerCell, callback
 
 CLOUD_PACKING = 0.2
 """Packing fraction of the random cloud before compression."""
@@ -73,29 +74,24 @@ class PeriodicCell(RheometerCell):
         O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
                      law.interaction_loop, *law.after_interactions,
                      NewtonIntegrator(damping=0.0),
-                     PyRunner(iterPeriod=SERVO_EVERY, command="_rheometer_servo()"),
-                     *self.engines_tail()]
+                     PyRunner(iterPeriod=SERVO_EVERY, command=callback("servo")),
+                     *self.recorders()]
         O.dt = self.time_step
-        O.tags["phase"] = "preparation"
         for runner in O.engines[-2:]:
             runner.dead = True
         self.restore()
-        self.register()
-        while O.tags["phase"] == "preparation":
+        self.activate()
+        while not self.shearing:
             if O.iter > PREPARATION_MAX_STEPS:
                 raise RuntimeError(f"the isotropic compression did not reach sigma = "
                                    f"{self.params.normal_stress_Pa} Pa in {O.iter} steps")
             O.run(5000, True)
 
-    def register(self) -> None:
-        super().register()
-        sys.modules["__main__"]._rheometer_servo = self.servo
-
     def servo(self) -> None:
         """Hold sigma: isotropically while preparing, then sigma_yy under shear."""
         sigma = self.params.normal_stress_Pa
         stress = -np.array(self.total_stress())  # compression positive
-        if O.tags["phase"] == "preparation":
+        if not self.shearing:
             m = self.material
             rate = shear_rate(PREPARATION_INERTIA, m.particle_diameter_m, sigma,
                               m.particle_density_kg_m3)
@@ -113,7 +109,6 @@ class PeriodicCell(RheometerCell):
     def _start_shear(self) -> None:
         O.cell.velGrad = Matrix3(0, self.shear_rate, 0, 0, 0, 0, 0, 0, 0)
         O.cell.flipFlippable = True
-        O.tags["phase"] = "shear"
         O.tags["shear_start_time"] = repr(O.time)
         for runner in O.engines[-2:]:
             runner.dead = False
@@ -122,8 +117,8 @@ class PeriodicCell(RheometerCell):
 
     def restore(self) -> None:
         tags = O.tags.keys()
-        self.shear_start_time = float(O.tags["shear_start_time"]) if "shear_start_time" in tags \
-            else math.nan
+        self.shearing = "shear_start_time" in tags
+        self.shear_start_time = float(O.tags["shear_start_time"]) if self.shearing else math.nan
 
     def strain(self) -> float:
         return self.shear_rate * (O.time - self.shear_start_time)

@@ -1,32 +1,40 @@
 """What the two rheometer cells share: contact law, time step, sampling windows, measurements.
 
 A cell (``wall_cell.WallCell``, ``periodic_cell.PeriodicCell``) builds its YADE scene and
-measures it. Two ``PyRunner`` engines call back into Python: ``sample`` every ``sample_every``
-steps (stresses, averaged over a window) and ``window`` every ``window_steps`` steps (one row of
-``timeseries.csv`` and one velocity profile in ``profiles.csv``). A window spans a shear strain
-of about ``WINDOW_STRAIN``; both numbers are fixed when the run starts and stored in params.json.
+measures it. ``PyRunner`` engines call back into the cell that runs the scene (``ACTIVE``, set by
+``activate``): ``sample`` every ``sample_every`` steps (stresses, averaged over a window) and
+``window`` every ``window_steps`` steps (one row of ``timeseries.csv`` and one velocity profile in
+``profiles.csv``). A window spans a shear strain of about ``WINDOW_STRAIN``; both numbers are
+fixed when the run starts and stored in params.json. A checkpoint saves the window's partial sums
+(``save_window_state``), so that a resumed run writes the window it was in as an uninterrupted
+run would.
 """
 from __future__ import annotations
 
+import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet import)
+
+import json
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from yade import O, PyRunner, utils
 
-from capillary_law.yade_contact import contact_law, rayleigh_time_step
+from base.run_folder import PROFILES, SERIES, append_csv
+from base.run_params import RunParams, window_steps
 from base.steady_state import mean_profile
-from base.run_params import WINDOW_STRAIN, RunParams
+from capillary_law.yade_contact import contact_law
 
-SAMPLES_PER_WINDOW = 50
-"""Stress samples averaged into one time-series row."""
 TABLE_DIR = "capillary_tables"
 
+ACTIVE: "RheometerCell | None" = None
+"""The cell whose scene is in ``O`` (YADE has one scene a process); its engines call it."""
 
-def append_csv(path: Path, frame: pd.DataFrame) -> None:
-    frame.to_csv(path, mode="a", header=not path.exists(), index=False, float_format="%.10g")
+
+def callback(method: str) -> str:
+    """The PyRunner command that calls ``method`` of the active cell."""
+    return f"import yade_scripts.rheometer_cell as cell; cell.ACTIVE.{method}()"
 
 
 class RheometerCell:
@@ -40,13 +48,12 @@ class RheometerCell:
         self.run_dir = run_dir
         self.material = params.grain_material
         self.law = contact_law(self.material, params.saturation, run_dir / TABLE_DIR)
-        self.time_step = params.dt_safety * rayleigh_time_step(self.material)
+        self.time_step = params.time_step()
         self.shear_rate = self.nominal_shear_rate()
-        window = round(WINDOW_STRAIN / self.shear_rate / self.time_step)
-        self.sample_every = max(1, window // SAMPLES_PER_WINDOW)
-        self.window_steps = self.sample_every * SAMPLES_PER_WINDOW
+        self.sample_every, self.window_steps = window_steps(self.shear_rate, self.time_step)
         self._sums = np.zeros(len(self.SAMPLED))
         self._count = 0
+        self._rows = 0
 
     @property
     def table_dir(self) -> Path:
@@ -83,9 +90,10 @@ class RheometerCell:
         return {}
 
     # -- shared ----------------------------------------------------------------------------------
-    def engines_tail(self) -> list:
-        return [PyRunner(iterPeriod=self.sample_every, command="_rheometer_sample()"),
-                PyRunner(iterPeriod=self.window_steps, command="_rheometer_window()")]
+    def recorders(self) -> list:
+        """The engines that sample the stresses and write a window's row."""
+        return [PyRunner(iterPeriod=self.sample_every, command=callback("sample")),
+                PyRunner(iterPeriod=self.window_steps, command=callback("window"))]
 
     def apply_loads(self) -> None:
         """Permanent forces after a build or a resume: buoyancy (and a cell's own).
@@ -99,11 +107,24 @@ class RheometerCell:
         """The grains that move by themselves (walls and the top-wall clump excluded)."""
         return [b.id for b in O.bodies if b.dynamic and not (b.isClump or b.isClumpMember)]
 
-    def register(self) -> None:
-        """Make the PyRunner commands find this object's methods (also after a resume)."""
-        main = sys.modules["__main__"]
-        main._rheometer_sample = self.sample
-        main._rheometer_window = self.window
+    def activate(self) -> None:
+        """Make the scene's PyRunner engines call this cell (after a build or a resume)."""
+        global ACTIVE
+        ACTIVE = self
+
+    def save_window_state(self) -> None:
+        """Put the window's partial sums and the rows written so far into the scene's tags, for
+        a checkpoint (the window ending at the checkpoint's step is written after it)."""
+        O.tags["window_sums"] = json.dumps([float(s) for s in self._sums])
+        O.tags["window_count"] = str(self._count)
+        O.tags["series_rows"] = str(self._rows)
+
+    def load_window_state(self) -> int:
+        """Recover the partial sums saved with a checkpoint; return the rows written by then."""
+        self._sums = np.array(json.loads(O.tags["window_sums"]), dtype=float)
+        self._count = int(O.tags["window_count"])
+        self._rows = int(O.tags["series_rows"])
+        return self._rows
 
     def strain(self) -> float:
         return self.shear_rate * O.time
@@ -149,11 +170,12 @@ class RheometerCell:
         row = {"step": O.iter, "time_s": O.time, "strain": self.strain(), **self.window_row(means),
                "kinetic_energy_J": utils.kineticEnergy(), "coordination_number": coordination,
                "bridges": bridges, "n_specimen": len(free)}
-        append_csv(self.run_dir / "timeseries.csv", pd.DataFrame([row]))
+        append_csv(self.run_dir / SERIES, pd.DataFrame([row]))
+        self._rows += 1
         prof = self.profile()
         prof.insert(0, "strain", row["strain"])
         prof.insert(0, "step", O.iter)
-        append_csv(self.run_dir / "profiles.csv", prof)
+        append_csv(self.run_dir / PROFILES, prof)
 
     def bulk_shear_rate(self, profiles: pd.DataFrame, start_strain: float) -> float:
         """Slope of the steady mean velocity profile over the bins ``core_layers`` keeps."""

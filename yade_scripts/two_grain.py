@@ -10,20 +10,17 @@ rupture distance of Eq. 9, and writes the samples as CSV.
 from __future__ import annotations
 
 import argparse
-import os
+import math
 import sys
 from pathlib import Path
 
-sys.path.append("/usr/lib/x86_64-linux-gnu/yade-double/py")
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one thread a job (BENCHMARKS.md)
+import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet import)
+import numpy as np
+import pandas as pd
+from yade import O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, NewtonIntegrator, Vector3, utils
 
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider,  # noqa: E402
-                  NewtonIntegrator, Vector3, utils)
-
-from base.materials import GrainMaterial  # noqa: E402
-from capillary_law.yade_contact import contact_law  # noqa: E402
+from base.materials import GrainMaterial, MaterialError
+from capillary_law.yade_contact import contact_law
 
 TIME_STEP = 1e-6
 
@@ -54,14 +51,26 @@ def drive(omega, a, b, speed, steps, every=10):
     return np.array(rows).T
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--saturation", type=float, default=0.1)
-    p.add_argument("--material", default="table1_sand")
-    p.add_argument("--speed", type=float, default=0.05, help="separation speed, m/s")
-    p.add_argument("--out", type=Path, default=Path("runs/demo/two_grain.csv"))
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="yade_scripts.two_grain", description=__doc__.splitlines()[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--saturation", type=float, default=0.1,
+                   help="water saturation S, a fraction in [0, 1]")
+    p.add_argument("--material", default="table1_sand",
+                   help="material file: a name in materials/ or a path to a .toml file")
+    p.add_argument("--speed", type=float, default=0.05, help="separation speed (m/s), > 0")
+    p.add_argument("--out", type=Path, default=Path("runs/demo/two_grain.csv"),
+                   help="CSV of the samples (gap_m, attraction_N, bridges)")
     args = p.parse_args(argv)
-    material = GrainMaterial.load(args.material)
+    try:
+        if not (math.isfinite(args.saturation) and 0.0 <= args.saturation <= 1.0):
+            raise ValueError(f"saturation = {args.saturation!r} must lie in [0, 1] (a fraction)")
+        if not (math.isfinite(args.speed) and args.speed > 0):
+            raise ValueError(f"speed = {args.speed!r} must be > 0 (m/s)")
+        material = GrainMaterial.load(args.material)
+    except (ValueError, MaterialError) as err:
+        sys.stderr.write(f"two_grain: error: {err}\n")
+        return 2
     args.out.parent.mkdir(parents=True, exist_ok=True)
     law = contact_law(material, args.saturation, args.out.parent / "capillary_tables")
     water = law.water
@@ -83,7 +92,8 @@ def main(argv=None):
     else:
         print(f"  largest force once separated: {np.abs(force[separated]).max():.3e} N (no bridge)")
     O.reset()
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

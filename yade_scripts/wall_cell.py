@@ -10,6 +10,8 @@ on the walls over L_x L_z; gamma_dot = V / L_y with the nominal L_y = n_y d.
 """
 from __future__ import annotations
 
+import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet import)
+
 import random
 
 import numpy as np
@@ -62,7 +64,7 @@ class WallCell(RheometerCell):
         O.engines = [ForceResetter(),
                      InsertionSortCollider([Bo1_Sphere_Aabb()], allowBiggerThanPeriod=True),
                      law.interaction_loop, *law.after_interactions,
-                     NewtonIntegrator(damping=0.0, gravity=gravity), *self.engines_tail()]
+                     NewtonIntegrator(damping=0.0, gravity=gravity), *self.recorders()]
         O.dt = self.time_step
         self.restore()
 
