@@ -164,7 +164,7 @@ def check_summary(summary: dict, series: pd.DataFrame, params: RunParams, path: 
              if not _same(summary.get(k), v)]
     if wrong:
         raise RunFolderError(f"{path} does not follow from its time series: {'; '.join(wrong[:3])}"
-                             "; rebuild it (python -m yade_scripts.repair_runs) or rerun the run")
+                             "; rebuild it (python -m postprocess.repair_runs) or rerun the run")
 
 
 def _same(recorded, value) -> bool:

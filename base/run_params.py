@@ -22,6 +22,11 @@ WINDOW_STRAIN = 0.05
 """Shear strain per time-series row of a run."""
 MIN_WINDOWS = 20
 """A run reaches at least this many windows, so that its steady half holds enough samples."""
+WINDOWS_PER_CHUNK = 10
+"""Windows between a run's progress lines, stopping tests and checkpoints."""
+PREPARATION_CALL_STEPS = 5000
+"""Steps per call of the periodic cell's preparation loop: its shearing loop starts at the first
+multiple of it after the shear has started."""
 SAMPLES_PER_WINDOW = 50
 """Stress samples averaged into one time-series row (one a step in windows shorter than that)."""
 MIN_WINDOW_STEPS = 10
@@ -242,8 +247,10 @@ def read_table(path: Path) -> list[RunParams]:
 
     Values are read as yade-batch reads them (Python expressions, math names known).
     """
+    if not Path(path).is_file():
+        raise RunParamsError(f"table {path} does not exist")
     lines = [(n, ln.split("#")[0].split()) for n, ln in
-             enumerate(path.read_text().splitlines(), start=1)]
+             enumerate(Path(path).read_text().splitlines(), start=1)]
     lines = [(n, cols) for n, cols in lines if cols]
     if not lines:
         raise RunParamsError(f"table {path} has no heading line")

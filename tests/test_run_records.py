@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from base.steady_state import steady_state
-from yade_scripts.runner import WINDOWS_PER_CHUNK
+from base.run_params import WINDOWS_PER_CHUNK
 from tests.conftest import ROOT
 
 SUMMARIES = sorted((ROOT / "runs").glob("*/summary.json"))
@@ -54,3 +54,34 @@ def test_a_long_run_repeats_its_standard_run_up_to_the_first_checkpoint():
         a = pd.read_csv(standard / "timeseries.csv").iloc[:first_chunk]
         b = pd.read_csv(path.parent / "timeseries.csv").iloc[:first_chunk]
         assert len(a) == first_chunk and a.equals(b), path.parent.name
+
+
+@pytest.mark.skipif(not SUMMARIES, reason="no run summaries in runs/")
+def test_every_committed_run_folder_passes_the_integrity_check():
+    from base.run_folder import RunFolderError, check_integrity
+    failures = []
+    for path in SUMMARIES:
+        try:
+            check_integrity(path.parent)
+        except RunFolderError as err:
+            failures.append(str(err))
+    assert not failures, "\n".join(failures)
+
+
+@pytest.mark.skipif(not SUMMARIES, reason="no run summaries in runs/")
+def test_the_replayed_stopping_rule_ends_every_unrepaired_run_where_it_ended():
+    """The repair's replay of the stopping rule (``postprocess.repair_runs``) is checked on the
+    runs that needed no repair: it must stop each at the window the runner stopped it."""
+    from base import run_folder
+    from postprocess.repair_runs import replay_stop
+    wrong = []
+    for path in SUMMARIES:
+        if "repair" in json.loads(path.read_text()):
+            continue
+        recorded = run_folder.check_params(path.parent)
+        params = run_folder.run_params_of(recorded, path.parent / "params.json")
+        series = pd.read_csv(path.parent / "timeseries.csv")
+        kept = replay_stop(series, params, int(recorded["window_steps"]))
+        if len(kept) != len(series):
+            wrong.append(f"{path.parent.name}: replay stops after {len(kept)} of {len(series)}")
+    assert not wrong, "\n".join(wrong)

@@ -28,6 +28,7 @@ from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, Matr
                   NewtonIntegrator, PyRunner, Vector3, pack, utils)
 
 from base.dimensionless import shear_rate
+from base.run_params import PREPARATION_CALL_STEPS
 from yade_scripts.rheometer_cell import RheometerCell, callback
 
 CLOUD_PACKING = 0.2
@@ -85,7 +86,7 @@ class PeriodicCell(RheometerCell):
             if O.iter > PREPARATION_MAX_STEPS:
                 raise RuntimeError(f"the isotropic compression did not reach sigma = "
                                    f"{self.params.normal_stress_Pa} Pa in {O.iter} steps")
-            O.run(5000, True)
+            O.run(PREPARATION_CALL_STEPS, True)
 
     def servo(self) -> None:
         """Hold sigma: isotropically while preparing, then sigma_yy under shear."""

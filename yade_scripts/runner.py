@@ -22,7 +22,7 @@ from yade import O
 
 from base import run_folder
 from base.run_folder import CHECKPOINT, PARAMS, SERIES, SUMMARY, RunFolderError
-from base.run_params import RunParams
+from base.run_params import WINDOWS_PER_CHUNK, RunParams
 from base.steady_state import steady_state
 from capillary_law.yade_contact import working_directory
 from yade_scripts.periodic_cell import PeriodicCell
@@ -30,8 +30,6 @@ from yade_scripts.rheometer_cell import RheometerCell
 from yade_scripts.run_summary import summarise
 from yade_scripts.wall_cell import WallCell
 
-WINDOWS_PER_CHUNK = 10
-"""Windows between progress lines, convergence tests and checkpoints."""
 CELL_TYPES = {"walls": WallCell, "periodic": PeriodicCell}
 
 
