@@ -6,6 +6,7 @@ columns of a yade-batch table. Every value is checked before a simulation starts
 """
 from __future__ import annotations
 
+import ast
 import math
 from functools import cached_property
 from dataclasses import asdict, dataclass, fields
@@ -245,7 +246,8 @@ OPTIONS = (*NUMBER_TAGS, "gravity", "material")
 def read_table(path: Path) -> list[RunParams]:
     """The rows of a yade-batch table, each validated; raise naming the first bad row and value.
 
-    Values are read as yade-batch reads them (Python expressions, math names known).
+    Values are Python literals (numbers, quoted strings, True/False), which yade-batch reads
+    the same way; the ``description`` column and columns starting with ``!`` are yade-batch's.
     """
     if not Path(path).is_file():
         raise RunParamsError(f"table {path} does not exist")
@@ -265,8 +267,8 @@ def read_table(path: Path) -> list[RunParams]:
             if name == "description" or name.startswith("!"):
                 continue
             try:
-                values[name] = eval(text, dict(math.__dict__))  # as yade-batch reads it
-            except Exception:
+                values[name] = ast.literal_eval(text)
+            except (ValueError, SyntaxError):
                 raise RunParamsError(f"table {path} line {n}: {name} = {text} is not a value "
                                      "(quote strings: 'table1_sand')") from None
         try:
