@@ -18,7 +18,7 @@ SHEAR_CELL = yade_scripts/shear_cell.py
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
         sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
-        sim-true3d seed-scatter long-strain
+        sim-true3d seed-scatter long-strain check-runs report
 
 ## help: list the targets
 help:
@@ -62,12 +62,35 @@ demo: deps
 	  "runs/demo/quick_cell/ (summary.json, timeseries.csv, profiles.csv), runs/collapse/"
 
 ## batch: run the rows of a yade-batch table, TABLE=... [LINES=5-8] [JOBS=2]; rows done are
-##        skipped, interrupted rows resume; logs in runs/logs/
+##        skipped, interrupted rows resume; logs in runs/logs/<table>.<description>.log; fails
+##        (exit status non-zero) naming each row that failed, its exit status and log
 batch: deps
+	@test -n "$(TABLE)" || { echo "make batch: give TABLE=yade_scripts/tables/<name>.table" >&2; exit 2; }
 	$(PYTHON) -m yade_scripts.shear_cell --check-table $(TABLE)
 	mkdir -p runs/logs
-	yade-batch -j $(JOBS) --job-threads 1 $(if $(LINES),-l $(LINES)) \
-	  --log runs/logs/$(basename $(notdir $(TABLE))).@.log $(TABLE) $(SHEAR_CELL)
+# yade-batch exits 0 whatever its jobs do. It prints "#<job> (<description>): YADE_BATCH=
+# <table>:<line> ..." in its job summary, "#<job> (<description>) FAILED  (exit status <wait
+# status>), duration ..., log <file>" when a job ends badly and "All jobs finished" at its end.
+	@out=$$(mktemp); \
+	{ PYTHONUNBUFFERED=1 yade-batch -j $(JOBS) --job-threads 1 $(if $(LINES),-l $(LINES)) \
+	    --log runs/logs/$(basename $(notdir $(TABLE))).@.log $(TABLE) $(SHEAR_CELL) 2>&1; \
+	  echo "yade-batch exit status $$?"; } | tee $$out; \
+	awk -v table="$(TABLE)" ' \
+	  /^   #[0-9]+ [(].*YADE_BATCH=/ { n = substr($$1, 2); d = $$2; gsub(/^[(]|[)]:$$/, "", d); \
+	    desc[n] = d; l = $$0; sub(/.*YADE_BATCH=[^ ]*:/, "", l); sub(/ .*/, "", l); line[n] = l; jobs++ } \
+	  /^#[0-9]+ [(]/ && $$3 == "FAILED" { n = substr($$1, 2); st = $$0; sub(/.*exit status /, "", st); \
+	    sub(/[)].*/, "", st); lg = $$0; sub(/.*, log /, "", lg); sub(/, plot .*/, "", lg); \
+	    why = (st % 256 ? "killed by signal " st % 128 : "exit status " int(st / 256)); \
+	    failed[++nf] = "  line " line[n] " (" desc[n] "): " why ", log " lg } \
+	  /^All jobs finished/ { finished = 1 } \
+	  /^yade-batch exit status / { status = $$4 } \
+	  END { if (status != 0 || !finished) { \
+	          print "make batch: yade-batch stopped before its end (exit status " status ")"; exit 1 } \
+	        if (!jobs) { print "make batch: no row of " table " selected"; exit 1 } \
+	        if (nf) { print "make batch: " nf " of " jobs " rows of " table " failed:"; \
+	          for (i = 1; i <= nf; i++) print failed[i]; exit 1 } \
+	        print "make batch: all " jobs " rows of " table " ran (or were done)" }' $$out >&2; \
+	status=$$?; rm -f $$out; exit $$status
 
 ## quick-cell: a quick shear cell (Table 2 case 1, dry, strain 3) end to end, about 10 s
 quick-cell:
@@ -92,6 +115,15 @@ sim-fig10:
 	$(MAKE) batch TABLE=yade_scripts/tables/fig10.table
 	$(MAKE) batch TABLE=yade_scripts/tables/dry_sweep.table LINES=5-10
 	$(PYTHON) -m postprocess.fig10 --collect
+
+## check-runs: the integrity check of every run folder (steps one window apart, params.json
+##        present and matching, summary recomputable from the series); exit 2 naming a damaged one
+check-runs:
+	$(PYTHON) -m postprocess.check_runs
+
+## report: REPORT.md and REPORT.html, what holds, from the committed results, seconds
+report:
+	$(PYTHON) -m postprocess.report
 
 ## campaign-status: rows done, started and to do per batch table, and the wall time spent
 campaign-status:

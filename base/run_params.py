@@ -30,7 +30,7 @@ PREPARATION_CALL_STEPS = 5000
 multiple of it after the shear has started."""
 SAMPLES_PER_WINDOW = 50
 """Stress samples averaged into one time-series row (one a step in windows shorter than that)."""
-MIN_WINDOW_STEPS = 10
+MIN_WINDOW_STEPS = 5
 """Fewest time steps a window may span: a faster flow is out of the cell's reach at its time step."""
 
 

@@ -1,7 +1,8 @@
 """Calculator of the water forces at one saturation (paper Eqs 2-10).
 
     /usr/bin/python3 -m capillary_law --saturation 0.1 [--radius 0.5e-3] [--contact-angle 30]
-                                      [--surface-tension 0.0728] [--json]
+                                      [--surface-tension 0.0728] [--water-density 1000]
+                                      [--gravity 9.81] [--json]
 """
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import json
 import math
 import sys
 
+from base.cli import OneLineParser
 from base.saturation import S_CRIT
 
 from .water_forces import WaterForces
@@ -28,10 +30,19 @@ ROWS = [  # key, label, unit, scale to the unit shown
 ]
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):
-        sys.stderr.write(f"capillary_law: error: {message}\n")
-        raise SystemExit(2)
+
+
+class _Parser(OneLineParser):
+    label = "capillary_law"
+
+
+class _Help(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Defaults shown after each help line (not for a required option or a flag)."""
+
+    def _get_help_string(self, action):
+        if action.required or action.default is None or action.default is False:
+            return action.help
+        return super()._get_help_string(action)
 
 
 def _number(text: str) -> float:
@@ -44,17 +55,41 @@ def _number(text: str) -> float:
     return value
 
 
+def _ranged(low: float, high: float | None = None, low_open: bool = False,
+            high_open: bool = False, unit: str = ""):
+    """An argparse type: a finite number in the range given, refused with a message naming it."""
+    rule = (f"in {'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+            if high is not None else f"{'>' if low_open else '>='} {low:g}")
+    rule += f" {unit}" if unit else ""
+
+    def parse(text: str) -> float:
+        value = _number(text)
+        if (value < low or (low_open and value == low)
+                or (high is not None and (value > high or (high_open and value == high)))):
+            raise argparse.ArgumentTypeError(f"{text} must be {rule}")
+        return value
+    return parse
+
+
 def parse_args(argv):
-    p = _Parser(prog="python3 -m capillary_law", description=__doc__.splitlines()[0])
-    p.add_argument("--saturation", type=_number, required=True,
-                   help="degree of saturation S as a fraction in [0, 1] (0.1 is 10 %%)")
-    p.add_argument("--radius", type=_number, default=0.5e-3, help="grain radius R in m")
-    p.add_argument("--contact-angle", type=_number, default=30.0,
-                   help="water-grain contact angle theta in degrees, [0, 90)")
-    p.add_argument("--surface-tension", type=_number, default=0.0728,
-                   help="water-air surface tension in N/m")
-    p.add_argument("--water-density", type=_number, default=1000.0, help="kg/m^3")
-    p.add_argument("--gravity", type=_number, default=9.81, help="m/s^2")
+    p = _Parser(prog="python3 -m capillary_law", formatter_class=_Help,
+                description=__doc__.splitlines()[0] + "\nSI units in --json; a bad value "
+                "stops with one line naming it and exit status 2.")
+    p.add_argument("--saturation", type=_ranged(0.0, 1.0), required=True, metavar="S",
+                   help="degree of saturation S as a fraction in [0, 1] (0.1 is 10 %%; "
+                        f"S >= S_crit = {S_CRIT:.5f} is saturated)")
+    p.add_argument("--radius", type=_ranged(0.0, low_open=True, unit="m"), default=0.5e-3,
+                   metavar="M", help="grain radius R in m, > 0")
+    p.add_argument("--contact-angle", type=_ranged(0.0, 90.0, high_open=True, unit="deg"),
+                   default=30.0, metavar="DEG",
+                   help="water-grain contact angle theta in degrees, in [0, 90)")
+    p.add_argument("--surface-tension", type=_ranged(0.0, low_open=True, unit="N/m"),
+                   default=0.0728, metavar="N_M", help="water-air surface tension in N/m, > 0")
+    p.add_argument("--water-density", type=_ranged(0.0, low_open=True, unit="kg/m^3"),
+                   default=1000.0, metavar="KG_M3",
+                   help="water density in kg/m^3, > 0 (buoyancy, Eq. 10)")
+    p.add_argument("--gravity", type=_ranged(0.0, unit="m/s^2"), default=9.81, metavar="M_S2",
+                   help="gravitational acceleration in m/s^2, >= 0 (buoyancy, Eq. 10)")
     p.add_argument("--json", action="store_true", help="print one JSON object in SI units")
     return p.parse_args(argv)
 

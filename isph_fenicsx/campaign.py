@@ -17,7 +17,7 @@ import numpy as np
 from mpi4py import MPI
 
 from . import cases
-from .records import (REPO, provenance, segment_rows, write_csv, write_json, write_run_folder)
+from .records import REPO, SEGMENT_COLUMNS, segment_rows, write_result, write_run_folder
 from .solver import CollapseConfig, CollapseSolver, surface_height
 
 RESULTS = REPO / "results"
@@ -64,19 +64,18 @@ def sim_fig15(cells_per_metre: float, t_end: float = cases.FIG15_T_END, tag: str
     heights = {round(s.time, 6): max_height(s.segments) for s in record["snapshots"]}
     for row in rows:
         row["max_height_m"] = heights.get(round(row["time_s"], 6), row.get("max_height_m"))
-    write_csv(RESULTS / f"fig15{tag}.csv", rows, FIG15_COLUMNS)
     surf = []
     for snap in record["snapshots"]:
         surf += segment_rows(snap.segments, time_s=round(snap.time, 6))
-    write_csv(RESULTS / f"fig15{tag}_surfaces.csv", surf, ["time_s", "x0_m", "y0_m", "x1_m", "y1_m"])
-    record_provenance = provenance(
-        config.describe(), record["wall_time_s"], steps=record["steps"],
-        mesh_cells=record["mesh_cells"], mpi_ranks=record["mpi_ranks"],
-        picard_unconverged_steps=record["picard_unconverged_steps"],
-        runout_exp_m="no measured runout-time series of Nguyen et al. (2017) was available; "
-                     "see isph_fenicsx/README.md, Experimental data")
-    for name in (f"fig15{tag}", f"fig15{tag}_surfaces"):
-        write_json(RESULTS / f"{name}.provenance.json", record_provenance)
+    extra = dict(steps=record["steps"], mesh_cells=record["mesh_cells"],
+                 mpi_ranks=record["mpi_ranks"],
+                 picard_unconverged_steps=record["picard_unconverged_steps"],
+                 runout_exp_m="no measured runout-time series of Nguyen et al. (2017) was "
+                              "available; see isph_fenicsx/README.md, Experimental data")
+    for name, table, columns in ((f"fig15{tag}", rows, FIG15_COLUMNS),
+                                 (f"fig15{tag}_surfaces", surf, ["time_s", *SEGMENT_COLUMNS])):
+        write_result(RESULTS / f"{name}.csv", table, columns, config.describe(),
+                     record["wall_time_s"], **extra)
     return record
 
 
@@ -109,10 +108,8 @@ def sim_fig17(cells_per_metre: float, t_max: float = cases.FIG17_T_MAX,
                      "wall_time_s": round(record["wall_time_s"], 1)})
         surf += segment_rows(final.segments, case=case, time_s=round(final.time, 6))
     if MPI.COMM_WORLD.rank == 0:
-        write_csv(RESULTS / f"fig17{tag}.csv", rows, FIG17_COLUMNS)
-        write_csv(RESULTS / f"fig17{tag}_surfaces.csv", surf,
-                  ["case", "time_s", "x0_m", "y0_m", "x1_m", "y1_m"])
-        record_provenance = provenance(params, wall)
-        for name in (f"fig17{tag}", f"fig17{tag}_surfaces"):
-            write_json(RESULTS / f"{name}.provenance.json", record_provenance)
+        for name, table, columns in ((f"fig17{tag}", rows, FIG17_COLUMNS),
+                                     (f"fig17{tag}_surfaces", surf,
+                                      ["case", "time_s", *SEGMENT_COLUMNS])):
+            write_result(RESULTS / f"{name}.csv", table, columns, params, wall)
     return rows

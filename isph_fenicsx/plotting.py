@@ -10,32 +10,32 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import LineCollection
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+from base.figures import save_figure
+from base.provenance import require
 
-from . import cases  # noqa: E402
-from .geometry import rectangle_column, trapezoid_column  # noqa: E402
-from .records import REPO, read_csv, segments_from_rows  # noqa: E402
-from .references import (NGUYEN2015_CITATION, NGUYEN2015_FINAL_HEIGHT_RATIO,  # noqa: E402
-                         NGUYEN2015_LOW_A_LIMIT)
+from . import cases
+from .geometry import rectangle_column, trapezoid_column
+from .records import REPO, read_csv, segments_from_rows
+from .references import NGUYEN2015_CITATION, NGUYEN2015_FINAL_HEIGHT_RATIO, NGUYEN2015_LOW_A_LIMIT
 
 FIGURES = REPO / "figures"
 RESULTS = REPO / "results"
 
 
 def _save(fig, name: str) -> list[Path]:
-    FIGURES.mkdir(exist_ok=True)
-    paths = [FIGURES / f"{name}.{ext}" for ext in ("png", "pdf")]
-    for path in paths:
-        # no creation date in the PDF: rebuilding from the same tables gives the same file
-        metadata = {"CreationDate": None} if path.suffix == ".pdf" else None
-        fig.savefig(path, dpi=150, bbox_inches="tight", metadata=metadata)
-    plt.close(fig)
-    return paths
+    return save_figure(fig, FIGURES / name, bbox_inches="tight")
+
+
+def _tables(results: Path, name: str, tag: str) -> tuple[list[dict], list[dict]]:
+    """The rows of ``<name><tag>.csv`` and ``<name><tag>_surfaces.csv``; a missing one stops
+    with the command that writes it."""
+    command = f"make sim-{name}" if not tag else f"python3 -m isph_fenicsx sim-{name} --tag {tag}"
+    return tuple(read_csv(require(results / f"{name}{tag}{part}.csv", command))
+                 for part in ("", "_surfaces"))
 
 
 def _outline(ax, shape, **style):
@@ -48,8 +48,7 @@ def _floats(rows, key):
 
 
 def plot_fig15(results: Path = RESULTS, tag: str = "") -> list[Path]:
-    series = read_csv(results / f"fig15{tag}.csv")
-    surfaces = read_csv(results / f"fig15{tag}_surfaces.csv")
+    series, surfaces = _tables(results, "fig15", tag)
     column = rectangle_column(*cases.COLUMN)
     fig = plt.figure(figsize=(15, 7.5))
     grid = fig.add_gridspec(4, 2, width_ratios=[1.5, 1])
@@ -109,8 +108,7 @@ def plot_fig15_variants(results: Path = RESULTS) -> list[Path]:
 
 
 def plot_fig17(results: Path = RESULTS, tag: str = "") -> list[Path]:
-    table = read_csv(results / f"fig17{tag}.csv")
-    surfaces = read_csv(results / f"fig17{tag}_surfaces.csv")
+    table, surfaces = _tables(results, "fig17", tag)
     trapezoid = trapezoid_column(*cases.TRAPEZOID)
     fig, (ax, ax_r, ax_a) = plt.subplots(1, 3, figsize=(16, 4.2),
                                          gridspec_kw={"width_ratios": [2.6, 1, 1]})

@@ -3,44 +3,48 @@
 A run folder ``runs/collapse/<id>/`` holds ``fields.xdmf``/``.h5`` (velocity, pressure, level set,
 viscosity), ``series.csv`` (one row per step: time, front, area, dt, Picard iterations and
 increment), ``surfaces.csv`` (free-surface segments at the output times) and ``summary.json``.
-Figure tables in ``results/`` carry a ``<name>.provenance.json`` sidecar (git commit, parameters,
-dolfinx version, wall time, date, command).
+Figure tables in ``results/`` carry a ``<name>.provenance.json`` sidecar: ``base.provenance``'s
+record (git commit and dirty flag, date, Python, parameters) with the dolfinx version, wall time
+and command; a table rewritten with the same content keeps both files untouched.
 """
 from __future__ import annotations
 
 import csv
-import datetime
+import io
 import json
-import subprocess
 import sys
 from pathlib import Path
 
 import dolfinx
 import numpy as np
 
+from base import provenance as base_provenance
+
 REPO = Path(__file__).resolve().parent.parent
 SEGMENT_COLUMNS = ("x0_m", "y0_m", "x1_m", "y1_m")
 
 
-def git_commit() -> str:
-    """HEAD commit of the repository, with '+dirty' when tracked files are modified."""
-    try:
-        head = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True,
-                              text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, check=True).stdout.strip()
-        return head + ("+dirty" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
+def csv_text(rows: list[dict], columns: list[str]) -> str:
+    """``rows`` as CSV text with a header of ``columns`` (None written empty)."""
+    out = io.StringIO(newline="")
+    writer = csv.DictWriter(out, fieldnames=columns, extrasaction="ignore")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: ("" if row.get(k) is None else row[k]) for k in columns})
+    return out.getvalue()
 
 
 def write_csv(path: Path, rows: list[dict], columns: list[str]) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore")
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({k: ("" if row.get(k) is None else row[k]) for k in columns})
+    path.write_bytes(csv_text(rows, columns).encode())
+
+
+def write_result(path: Path, rows: list[dict], columns: list[str], parameters: dict,
+                 wall_time_s: float, **extra) -> Path:
+    """A table of ``results/`` and its provenance sidecar
+    (``base.provenance.write_text_with_provenance``); return the sidecar path."""
+    return base_provenance.write_text_with_provenance(
+        csv_text(rows, columns), path, parameters, **_collapse_record(wall_time_s), **extra)
 
 
 def read_csv(path: Path) -> list[dict]:
@@ -57,11 +61,15 @@ def segments_from_rows(rows: list[dict]) -> np.ndarray:
     return np.array([[float(r[c]) for c in SEGMENT_COLUMNS] for r in rows]).reshape(-1, 2, 2)
 
 
+def _collapse_record(wall_time_s: float) -> dict:
+    """What a collapse's provenance adds to ``base.provenance``'s."""
+    return {"dolfinx_version": dolfinx.__version__, "wall_time_s": round(wall_time_s, 2),
+            "command": " ".join(sys.argv)}
+
+
 def provenance(parameters: dict, wall_time_s: float, **extra) -> dict:
-    return {"git_commit": git_commit(), "dolfinx_version": dolfinx.__version__,
-            "date_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-            "wall_time_s": round(wall_time_s, 2), "command": " ".join(sys.argv),
-            "parameters": parameters, **extra}
+    """``base.provenance.provenance`` with the dolfinx version, wall time and command."""
+    return base_provenance.provenance(parameters, **_collapse_record(wall_time_s), **extra)
 
 
 def write_json(path: Path, data: dict) -> None:

@@ -35,6 +35,7 @@ import pandas as pd
 from base.saturation import S_CRIT
 from postprocess.collect import load_summaries
 from base.provenance import ROOT, write_with_provenance
+from base.run_folder import SUMMARY
 from base.run_params import RunParams, read_table
 
 TABLES = ROOT / "yade_scripts" / "tables"
@@ -93,10 +94,10 @@ class CostModel:
 
 
 def finished_runs(runs: Path) -> pd.DataFrame:
-    try:
-        return load_summaries(runs)
-    except SystemExit:  # no run finished yet
+    """The finished runs; an empty frame when none has finished yet."""
+    if not any(Path(runs).glob(f"*/{SUMMARY}")):
         return pd.DataFrame()
+    return load_summaries(runs)
 
 
 def status(runs: Path, tables_dir: Path = TABLES) -> pd.DataFrame:

@@ -17,7 +17,8 @@ import pandas as pd
 from postprocess import claims
 from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
 from postprocess.fits import fit_friction_law
-from base.provenance import ROOT, write_with_provenance
+from base.provenance import (ROOT, read_result, write_text_with_provenance,
+                             write_with_provenance)
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
 
 RESULTS = ROOT / "results"
@@ -73,9 +74,11 @@ def main(argv=None) -> None:
         write_with_provenance(walls, RESULTS / "cell_walls.csv", params)
         write_with_provenance(comparison(periodic, walls), RESULTS / "cell_comparison.csv", params)
         write_with_provenance(friction_fits(periodic), RESULTS / "periodic_fits.csv", params)
-        (RESULTS / "cells_claims.md").write_text(claims_table(periodic, walls))
-    periodic = pd.read_csv(RESULTS / "periodic_sweep.csv")
-    walls = pd.read_csv(RESULTS / "cell_walls.csv")
+        write_text_with_provenance(claims_table(periodic, walls), RESULTS / "cells_claims.md",
+                                   params)
+    periodic, walls = (read_result(RESULTS / name, "make sim-fig-cells (or python -m "
+                                   "postprocess.cells --collect)")
+                       for name in ("periodic_sweep.csv", "cell_walls.csv"))
     plot(periodic, walls)
     print(f"cells: {len(periodic)} periodic runs, {len(walls)} wall runs -> figures/cells.png")
 

@@ -5,8 +5,10 @@
 Each row holds the summary keys (see ``yade_scripts/shear_cell.py``) plus ``git_commit`` and
 ``yade_version`` from the run's provenance, so every number can be traced to the run folder
 ``run_id`` and the code that produced it, and ``profile_nonlinearity`` of the steady velocity
-profile (``steady_state.profile_nonlinearity``; NaN where the run's ``profiles.csv``, which is not
-committed, is absent).
+profile (``steady_state.profile_nonlinearity``). A run's ``profiles.csv`` is not committed: where
+it is absent, the value is the one the committed tables of ``results/`` hold for that run (same
+``run_id`` and ``git_commit``), NaN only for a run none of them holds, so that a collection on a
+clean clone gives back the committed tables.
 """
 from __future__ import annotations
 
@@ -16,8 +18,12 @@ from pathlib import Path
 import pandas as pd
 
 from base import run_folder
-from base.provenance import ROOT, write_with_provenance
+from base.provenance import ROOT, stop, write_with_provenance
 from base.run_params import DEFAULTS, OPTIONS
+
+RESULTS = ROOT / "results"
+RUN_KEY = ["run_id", "git_commit"]
+"""The columns that name one run: its folder and the commit that ran it."""
 
 POINT = ["saturation", "inertia_number"]
 """The columns that name a point of the rheology at one normal stress."""
@@ -27,10 +33,34 @@ STANDARD_SETTINGS = {name: DEFAULTS[name] for name in ("seed", *OPTIONS)}
 records them in its provenance."""
 
 
-def load_summaries(runs_dir: Path) -> pd.DataFrame:
+def committed_profile_nonlinearity(results: Path = RESULTS) -> pd.DataFrame:
+    """``profile_nonlinearity`` per run (``RUN_KEY``) in the tables of ``results`` that hold it;
+    tables that disagree on a run stop the command."""
+    tables = [pd.read_csv(path, usecols=[*RUN_KEY, "profile_nonlinearity"]).assign(table=path.name)
+              for path in sorted(Path(results).glob("*.csv"))
+              if {*RUN_KEY, "profile_nonlinearity"} <= set(pd.read_csv(path, nrows=0).columns)]
+    values = pd.concat(tables) if tables else pd.DataFrame(columns=[*RUN_KEY,
+                                                                     "profile_nonlinearity"])
+    values = values.dropna(subset=["profile_nonlinearity"])
+    distinct = values.drop_duplicates([*RUN_KEY, "profile_nonlinearity"])
+    clash = distinct[distinct.duplicated(RUN_KEY, keep=False)]
+    if len(clash):
+        stop(f"the tables {', '.join(sorted(set(clash.table)))} of {results} hold different "
+             f"profile_nonlinearity for run {clash.run_id.iloc[0]}: rebuild them")
+    return distinct[[*RUN_KEY, "profile_nonlinearity"]]
+
+
+def load_summaries(runs_dir: Path, results: Path = RESULTS) -> pd.DataFrame:
     """The finished runs under ``runs_dir``, one row each (``base.run_folder.load_summaries``),
-    with the standard settings filled in from the provenance where a summary lacks them."""
-    return run_folder.load_summaries(runs_dir, tuple(STANDARD_SETTINGS))
+    with the standard settings filled in from the provenance where a summary lacks them and
+    ``profile_nonlinearity``, where the run's profiles.csv is absent, from the tables of
+    ``results`` (``committed_profile_nonlinearity``)."""
+    frame = run_folder.load_summaries(runs_dir, tuple(STANDARD_SETTINGS))
+    committed = frame[RUN_KEY].merge(committed_profile_nonlinearity(results), on=RUN_KEY,
+                                     how="left")
+    frame["profile_nonlinearity"] = frame.profile_nonlinearity.fillna(
+        pd.Series(committed.profile_nonlinearity.to_numpy(), index=frame.index))
+    return frame
 
 
 def campaign_runs(frame: pd.DataFrame, vary: tuple[str, ...] = ()) -> pd.DataFrame:

@@ -16,9 +16,9 @@ import pandas as pd
 
 from postprocess.collect import campaign_runs, load_summaries, select
 from postprocess.fits import fit_power_law
+from base.figures import save_figure
 from base.provenance import ROOT, write_with_provenance
-from postprocess.rheometer_plots import (errorbar_series, figure_main, log_inertia, paper_law,
-                                         save)
+from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law
 
 CSV = ROOT / "results" / "dry_sweep.csv"
 FIT_CSV = ROOT / "results" / "dry_sweep_fit.csv"
@@ -68,7 +68,7 @@ def plot(frame: pd.DataFrame) -> None:
              title="friction coefficient")
     visc.legend(fontsize=8)
     fric.legend(fontsize=7)
-    save(fig, ROOT / "figures" / "dry_sweep")
+    save_figure(fig, ROOT / "figures" / "dry_sweep")
 
 
 def main(argv=None) -> None:

@@ -16,9 +16,9 @@ from base.dimensionless import shear_rate
 from base.paper import PAPER_NORMAL_STRESS_PA
 from base.materials import GrainMaterial
 from postprocess.collect import campaign_runs, load_summaries, select
+from base.figures import save_figure
 from base.provenance import ROOT
-from postprocess.rheometer_plots import (errorbar_series, figure_main, log_inertia, paper_law,
-                                         save)
+from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law
 
 CSV = ROOT / "results" / "fig10.csv"
 COLUMNS = ["run_id", "case", "n_particles", "n_x", "n_y", "shear_rate_1_s", "inertia_number",
@@ -49,7 +49,7 @@ def plot(frame: pd.DataFrame) -> None:
     ax.set(xscale="log", yscale="log", xlabel="shear rate V / L_y (1/s)",
            ylabel="apparent viscosity (Pa s)", title="Fig. 10: size study, dry, sigma = 1 kPa")
     ax.legend(fontsize=8)
-    save(fig, ROOT / "figures" / "fig10")
+    save_figure(fig, ROOT / "figures" / "fig10")
 
 
 def main(argv=None) -> None:

@@ -15,8 +15,9 @@ from base.dimensionless import shear_rate
 from base.materials import GrainMaterial
 from postprocess.collect import select
 from postprocess.paper_geometry import paper_runs, with_paper
+from base.figures import save_figure
 from base.provenance import ROOT
-from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law, save
+from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law
 
 CSV = ROOT / "results" / "fig11.csv"
 
@@ -39,7 +40,7 @@ def plot(frame: pd.DataFrame) -> None:
     ax.set(xscale="log", yscale="log", xlabel="shear rate V / L_y (1/s)",
            ylabel="apparent viscosity (Pa s)", title="Fig. 11: dry, case 2, n_z = 1")
     ax.legend(fontsize=7)
-    save(fig, ROOT / "figures" / "fig11")
+    save_figure(fig, ROOT / "figures" / "fig11")
 
 
 def main(argv=None) -> None:

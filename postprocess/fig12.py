@@ -13,8 +13,9 @@ import pandas as pd
 from base.saturation import S_CRIT
 from postprocess.collect import select
 from postprocess.paper_geometry import paper_runs, with_paper
+from base.figures import save_figure
 from base.provenance import ROOT
-from postprocess.rheometer_plots import errorbar_series, figure_main, save
+from postprocess.rheometer_plots import errorbar_series, figure_main
 
 CSV = ROOT / "results" / "fig12.csv"
 INERTIA, SIGMA = 8e-3, 1000.0
@@ -37,7 +38,7 @@ def plot(frame: pd.DataFrame) -> None:
     ax.set(xlabel="saturation S (%)", ylabel="apparent viscosity (Pa s)", yscale="log",
            title=f"Fig. 12: I = {INERTIA:g}, sigma = {SIGMA / 1e3:g} kPa")
     ax.legend(fontsize=8)
-    save(fig, ROOT / "figures" / "fig12")
+    save_figure(fig, ROOT / "figures" / "fig12")
 
 
 def main(argv=None) -> None:

@@ -14,8 +14,9 @@ import pandas as pd
 
 from base.paper import paper_law_key
 from postprocess.paper_geometry import paper_runs, with_paper
+from base.figures import save_figure
 from base.provenance import ROOT
-from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law, save
+from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law
 
 CSV = ROOT / "results" / "fig13.csv"
 SATURATIONS = (0.0, 0.1, 0.2, 0.3, 0.5)
@@ -44,7 +45,7 @@ def plot(frame: pd.DataFrame) -> None:
         ax.set(xscale="log", yscale="log", xlabel="inertia number I",
                ylabel="apparent viscosity (Pa s)", title=f"sigma = {sigma / 1e3:g} kPa")
         ax.legend(fontsize=7, ncol=2)
-    save(fig, ROOT / "figures" / "fig13")
+    save_figure(fig, ROOT / "figures" / "fig13")
 
 
 def main(argv=None) -> None:

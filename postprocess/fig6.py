@@ -12,16 +12,15 @@ import argparse
 import math
 from pathlib import Path
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from base import saturation  # noqa: E402
-from capillary_law import bridge  # noqa: E402
-from base.materials import GrainMaterial  # noqa: E402
-from base.provenance import ROOT, write_with_provenance  # noqa: E402
+from base import saturation
+from base.figures import save_figure
+from base.materials import GrainMaterial
+from base.provenance import ROOT, write_with_provenance
+from capillary_law import bridge
 
 
 def fig6_table(material: GrainMaterial, points: int) -> pd.DataFrame:
@@ -56,9 +55,7 @@ def plot(table: pd.DataFrame, material: GrainMaterial, stem) -> None:
                     f"psi = {material.surface_tension_N_m:g} N/m")
     handles = right.get_legend_handles_labels()[0] + twin.get_legend_handles_labels()[0]
     right.legend(handles, [h.get_label() for h in handles], loc="center right")
-    for ext in ("png", "pdf"):
-        fig.savefig(f"{stem}.{ext}", dpi=150)
-    plt.close(fig)
+    save_figure(fig, stem)
 
 
 def main(argv=None) -> None:
@@ -70,7 +67,6 @@ def main(argv=None) -> None:
     args = p.parse_args(argv)
     material = GrainMaterial.load(args.material)
     table = fig6_table(material, args.points)
-    (args.out_dir / "figures").mkdir(parents=True, exist_ok=True)
     plot(table, material, args.out_dir / "figures" / "fig6")
     write_with_provenance(table, args.out_dir / "results" / "fig6.csv",
                           {"material": args.material, "points": args.points,

@@ -28,8 +28,9 @@ import pandas as pd
 
 from postprocess.collect import POINT, load_summaries, paired, select
 from postprocess.paper_geometry import COLUMNS, paper_cell, with_paper
-from base.provenance import ROOT, read_result, write_with_provenance
-from postprocess.rheometer_plots import draw_strain_series, save
+from base.figures import save_figure
+from base.provenance import ROOT, read_result, stop, write_with_provenance
+from postprocess.rheometer_plots import draw_strain_series
 from postprocess.table3 import table3
 from base.run_params import DEFAULTS
 
@@ -124,24 +125,24 @@ def plot(pairs: pd.DataFrame, run_dirs, stem) -> None:
         right.supxlabel("strain", fontsize=9)
         right.supylabel("tau / sigma", fontsize=9)
         right.suptitle("pairs more than two standard errors apart", fontsize=9)
-    save(fig, stem)
+    save_figure(fig, stem)
 
 
 def main(argv=None) -> None:
+    figures = {name: read_result(RESULTS / f"{name}.csv") for name in ("fig12", "fig13")}
     frame = load_summaries(ROOT / "runs")
     long = long_runs(frame)
     if long.empty:
-        raise SystemExit("no long run: make batch TABLE=yade_scripts/tables/fig13_long.table")
+        stop("no long run under runs/: make batch TABLE=yade_scripts/tables/fig13_long.table")
     params = {"runs": "runs", "case": 2, "n_z": 1}
     write_with_provenance(long, RESULTS / "long_runs.csv", params)
     pairs = long_strain_pairs(standard_runs(frame), long)
     write_with_provenance(pairs, RESULTS / "long_strain_check.csv", params)
-    for name in ("fig12", "fig13"):
-        write_with_provenance(with_long_runs(read_result(RESULTS / f"{name}.csv"), long),
-                              RESULTS / f"{name}_long.csv",
+    for name, runs in figures.items():
+        write_with_provenance(with_long_runs(runs, long), RESULTS / f"{name}_long.csv",
                               {"source": f"results/{name}.csv, results/long_runs.csv"})
-    fits = table3_long(read_result(RESULTS / "fig13.csv"),
-                       read_result(RESULTS / "fig13_long.csv"))
+    # fitted as written (10 digits), the table its provenance names
+    fits = table3_long(figures["fig13"], read_result(RESULTS / "fig13_long.csv"))
     write_with_provenance(fits, RESULTS / "table3_long.csv",
                           {"source": "results/fig13.csv, results/fig13_long.csv"})
     plot(pairs, ROOT / "runs", ROOT / "figures" / "long_strain")

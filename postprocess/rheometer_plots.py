@@ -4,15 +4,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from base.paper import PAPER_POWER_LAWS  # noqa: E402
-from base.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
-from base.steady_state import steady_part  # noqa: E402
+from base.figures import save_figure
+from base.paper import PAPER_POWER_LAWS
+from base.provenance import ROOT, read_result, write_with_provenance
+from base.steady_state import steady_part
 
 
 UNCONVERGED = "open: not converged (strain limit)"
@@ -54,7 +53,7 @@ def friction_and_viscosity(cells, stem, friction_title: str, viscosity_title: st
     visc.set(xscale="log", yscale="log", xlabel="inertia number I",
              ylabel="apparent viscosity tau / gamma_dot (Pa s)", title=viscosity_title)
     visc.legend(fontsize=7)
-    save(fig, stem)
+    save_figure(fig, stem)
 
 
 def draw_strain_series(ax, run_dir: Path, normal_stress_Pa: float, steady_mean: float, ls: str,
@@ -79,12 +78,6 @@ def paper_law(ax, key, inertia, x_of_inertia=lambda i: i, label=None, **style):
 
 def log_inertia(lo=1e-3, hi=1e-1):
     return np.logspace(np.log10(lo), np.log10(hi), 50)
-
-
-def save(fig, stem) -> None:
-    for ext in ("png", "pdf"):
-        fig.savefig(f"{stem}.{ext}", dpi=150)
-    plt.close(fig)
 
 
 def collect_arguments(argv, description: str) -> argparse.Namespace:

@@ -21,8 +21,9 @@ import pandas as pd
 
 from postprocess import long_strain
 from postprocess.collect import POINT, load_summaries, select
-from base.provenance import ROOT, write_with_provenance
-from postprocess.rheometer_plots import draw_strain_series, save
+from base.figures import save_figure
+from base.provenance import ROOT, stop, write_with_provenance
+from postprocess.rheometer_plots import draw_strain_series
 
 RESULTS = ROOT / "results"
 QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
@@ -85,7 +86,7 @@ def plot_states(runs: pd.DataFrame, long: pd.DataFrame, run_dirs: Path, stem) ->
         ax.set_ylabel("tau / sigma")
     fig.suptitle("Wall cell, case 2, n_z = 1, 1 kPa: window means per seed (thick: steady mean; "
                  "dashed: unconverged; dotted: long run)", fontsize=10)
-    save(fig, stem)
+    save_figure(fig, stem)
 
 
 def main(argv=None) -> None:
@@ -93,8 +94,8 @@ def main(argv=None) -> None:
     standard = standard_runs(frame)
     runs = seeded_runs(standard)
     if runs.empty:
-        raise SystemExit("no point run with two or more seeds: "
-                         "make batch TABLE=yade_scripts/tables/seed_check.table")
+        stop("no point run with two or more seeds under runs/: "
+             "make batch TABLE=yade_scripts/tables/seed_check.table")
     params = {"runs": "runs", "case": 2, "n_z": 1, "sigma_Pa": 1000.0}
     write_with_provenance(runs, RESULTS / "seed_runs.csv", params)
     table = scatter(runs)

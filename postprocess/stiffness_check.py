@@ -15,7 +15,7 @@ import pandas as pd
 
 from base.materials import GrainMaterial
 from postprocess.collect import load_summaries
-from base.provenance import ROOT, write_with_provenance
+from base.provenance import ROOT, stop, write_with_provenance
 from base.run_params import read_table
 
 TABLE = ROOT / "yade_scripts" / "tables" / "stiffness_check.table"
@@ -54,7 +54,7 @@ def collect(runs=ROOT / "runs", table=TABLE) -> pd.DataFrame:
 def main(argv=None) -> None:
     frame = collect()
     if frame.empty:
-        raise SystemExit(f"no finished run of {TABLE.name}: run make batch TABLE={TABLE}")
+        stop(f"no finished run of {TABLE.name}: make batch TABLE={TABLE.relative_to(ROOT)}")
     write_with_provenance(frame, CSV, {"table": str(TABLE.relative_to(ROOT))})
     print(frame.drop(columns=["run_id"]).to_string(index=False, float_format="%.4g"))
 

@@ -17,16 +17,14 @@ Reads ``results/fig11.csv`` and ``results/fig13.csv`` (each run once).
 """
 from __future__ import annotations
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from postprocess.fits import fit_power_law  # noqa: E402
-from base.provenance import ROOT, read_result, write_with_provenance  # noqa: E402
-from postprocess.rheometer_plots import save  # noqa: E402
-from postprocess.table3 import fit_saturation, log_residuals  # noqa: E402
+from base.figures import save_figure
+from base.provenance import ROOT, read_result, write_with_provenance
+from postprocess.fits import fit_power_law
+from postprocess.table3 import fit_saturation, log_residuals
 
 RESULTS = ROOT / "results"
 FORMS = ("power", "friction", "cohesive")
@@ -97,16 +95,13 @@ def plot(frame: pd.DataFrame) -> None:
             if row == len(FORMS) - 1:
                 ax.set_xlabel("inertia number I")
     axes[0, 0].legend(fontsize=7, title="sigma", title_fontsize=7)
-    save(fig, ROOT / "figures" / "stress_collapse")
+    save_figure(fig, ROOT / "figures" / "stress_collapse")
 
 
 def load_runs() -> pd.DataFrame:
-    frames = [read_result(RESULTS / name) for name in ("fig11.csv", "fig13.csv")
-              if (RESULTS / name).exists()]
-    if not frames:
-        raise SystemExit("results/fig11.csv and fig13.csv do not exist yet: run "
-                         "`python -m postprocess.fig13 --collect` after the campaign's runs")
-    return pd.concat(frames).drop_duplicates("run_id")
+    """The runs of ``results/fig11.csv`` and ``fig13.csv``, each once; a missing one stops."""
+    return pd.concat([read_result(RESULTS / name) for name in ("fig11.csv", "fig13.csv")]) \
+        .drop_duplicates("run_id")
 
 
 def main(argv=None) -> None:

@@ -18,7 +18,8 @@ import pandas as pd
 
 from postprocess import claims
 from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
-from base.provenance import ROOT, read_result, write_with_provenance
+from base.provenance import (ROOT, read_result, write_text_with_provenance,
+                             write_with_provenance)
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
 from base.run_params import read_table
 
@@ -91,7 +92,7 @@ def main(argv=None) -> None:
                   "sigma_Pa": 1000.0, "case": 2}
         write_with_provenance(frame, CSV, params)
         write_with_provenance(comparison(frame), RESULTS / "true3d_comparison.csv", params)
-        (RESULTS / "true3d_claims.md").write_text(claims_table(frame))
+        write_text_with_provenance(claims_table(frame), RESULTS / "true3d_claims.md", params)
     frame = read_result(CSV)
     plot(frame)
     print(summary_line(frame))

@@ -63,3 +63,20 @@ def test_saturated_cell_without_gravity_has_no_body_force(tmp_path):
     # a buoyancy left on accelerates them all at (rho_w / rho_p) g: 0.04 m/s by the end here
     mean_vy = sum(b.state.vel[1] for b in grains) / len(grains)
     assert abs(mean_vy) < 0.01 * s["shear_rate_1_s"] * s["cell_size_m"][1]
+
+
+def test_the_stress_parts_add_up_to_the_total(tmp_path):
+    """Contact plus capillary stress is the total the servo holds, window by window."""
+    p = RunParams(**{**QUICK, "saturation": 0.2, "strain_limit": 1.0, "min_strain": 1.0},
+                  out_dir=str(tmp_path))
+    s = runner.run(p, quiet=True)
+    series = pd.read_csv(tmp_path / p.identifier() / "timeseries.csv")
+    for part in ("shear", "normal"):
+        total = series[f"contact_{part}_stress_Pa"] + series[f"capillary_{part}_stress_Pa"]
+        scale = series.normal_stress_Pa.abs().max()
+        assert (total - series[f"{part}_stress_Pa"]).abs().max() < 1e-9 * scale
+    # bridges pull: a tensile capillary normal stress, carried by extra contact compression
+    assert s["capillary_normal_stress_Pa"] < 0 < s["bridge_coordination"]
+    assert s["contact_normal_stress_Pa"] > p.normal_stress_Pa
+    d = 1e-3
+    assert s["cohesion_number"] == pytest.approx(s["capillary_force_N"] / (p.normal_stress_Pa * d * d))

@@ -27,7 +27,7 @@ import pandas as pd
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, Matrix3,
                   NewtonIntegrator, PyRunner, Vector3, pack, utils)
 
-from base.dimensionless import shear_rate
+from base.dimensionless import cohesion_number, rumpf_stress, shear_rate
 from base.run_params import PREPARATION_CALL_STEPS
 from yade_scripts.rheometer_cell import RheometerCell, callback
 
@@ -42,7 +42,8 @@ SERVO_STRAINS = 2.0
 
 
 class PeriodicCell(RheometerCell):
-    SAMPLED = ("shear_stress", "normal_stress", "height")
+    SAMPLED = ("shear_stress", "normal_stress", "height", "contact_shear", "contact_normal",
+               "capillary_shear", "capillary_normal")
 
     def nominal_shear_rate(self) -> float:
         return self.params.shear_rate()
@@ -135,13 +136,21 @@ class PeriodicCell(RheometerCell):
         return utils.getStress() + self.capillary_stress()
 
     def sample_values(self):
-        stress = self.total_stress()
-        return stress[0, 1], -stress[1, 1], O.cell.hSize[1, 1]  # YADE: tension positive
+        """Total, contact and capillary (bridge) stresses, shear xy and normal yy (compression
+        positive; YADE's are tension positive), and the cell height."""
+        contact, capillary = utils.getStress(), self.capillary_stress()
+        total = contact + capillary
+        return (total[0, 1], -total[1, 1], O.cell.hSize[1, 1], contact[0, 1], -contact[1, 1],
+                capillary[0, 1], -capillary[1, 1])
 
     def window_row(self, means: dict) -> dict:
         return {"shear_stress_Pa": means["shear_stress"], "normal_stress_Pa": means["normal_stress"],
                 "height_m": means["height"],
-                "packing_fraction": self.grain_volume(len(O.bodies)) / O.cell.volume}
+                "packing_fraction": self.grain_volume(len(O.bodies)) / O.cell.volume,
+                "contact_shear_stress_Pa": means["contact_shear"],
+                "contact_normal_stress_Pa": means["contact_normal"],
+                "capillary_shear_stress_Pa": means["capillary_shear"],
+                "capillary_normal_stress_Pa": means["capillary_normal"]}
 
     def profile_samples(self):
         """Positions across the flow in the reference cell, x velocities of that image."""
@@ -157,7 +166,19 @@ class PeriodicCell(RheometerCell):
         return np.array(y), np.array(vx), 0.0, bins
 
     def summary_extras(self, steady: pd.DataFrame) -> dict:
-        return {"n_particles": len(O.bodies), "packing": self.params.packing,
+        """Cell size and, over the steady part, the stress split into its contact and capillary
+        parts, the bridge coordination Z_b (bridges per grain, both ends counted), the cohesion
+        number Co = F_cap / (sigma d^2) and the Rumpf bridge stress phi Z_b F_cap / (pi d^2)."""
+        parts = {f"{kind}_{part}_stress_Pa": float(steady[f"{kind}_{part}_stress_Pa"].mean())
+                 for kind in ("contact", "capillary") for part in ("shear", "normal")}
+        z_b = 2.0 * float(steady.bridges.mean()) / len(O.bodies)
+        water, d = self.law.water, self.material.particle_diameter_m
+        return {"n_particles": len(O.bodies), "packing": self.params.packing, **parts,
+                "bridge_coordination": z_b,
+                "cohesion_number": cohesion_number(water.capillary_force_N,
+                                                   self.params.normal_stress_Pa, d),
+                "rumpf_stress_Pa": rumpf_stress(float(steady.packing_fraction.mean()), z_b,
+                                                water.capillary_force_N, d),
                 "cell_size_m": [O.cell.hSize[0, 0], float(steady.height_m.mean()),
                                 O.cell.hSize[2, 2]],
                 "wall_speed_m_s": self.shear_rate * float(steady.height_m.mean()),

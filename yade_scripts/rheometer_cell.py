@@ -33,8 +33,9 @@ ACTIVE: "RheometerCell | None" = None
 
 
 def callback(method: str) -> str:
-    """The PyRunner command that calls ``method`` of the active cell."""
-    return f"import yade_scripts.rheometer_cell as cell; cell.ACTIVE.{method}()"
+    """The PyRunner command that calls ``method`` of the active cell (it binds no name in the
+    namespace YADE runs it in)."""
+    return f"__import__({__name__!r}, fromlist=['ACTIVE']).ACTIVE.{method}()"
 
 
 class RheometerCell:

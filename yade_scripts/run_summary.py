@@ -10,10 +10,11 @@ from __future__ import annotations
 import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet import)
 
 import pandas as pd
+import yade.config
 from yade import O
 
 from base.dimensionless import inertia_number
-from base.provenance import provenance, yade_version
+from base.provenance import provenance
 from base.run_folder import PROFILES, SERIES
 from base.steady_state import series_statistics
 from yade_scripts.rheometer_cell import RheometerCell
@@ -48,5 +49,5 @@ def summarise(cell: RheometerCell, wall_time: float, session_wall: float, steps_
         "seed": p.seed, "time_step_s": cell.time_step, "steps": steps,
         "wall_time_s": wall_time, "particle_steps_per_s": spheres * steps_run / session_wall,
         **cell.summary_extras(steady),
-        "provenance": provenance(p.to_dict(), yade_version=yade_version()),
+        "provenance": provenance(p.to_dict(), yade_version=yade.config.version),
     }

@@ -19,12 +19,13 @@ import os
 import sys
 from pathlib import Path
 
+from base.cli import OneLineParser
 from base.run_folder import RunFolderError
 from base.run_params import DEFAULTS, HELP, RunParams, RunParamsError, read_table
 
 
 def parse_cli(argv) -> dict:
-    p = argparse.ArgumentParser(
+    p = OneLineParser(
         prog="yade_scripts.shear_cell", formatter_class=argparse.ArgumentDefaultsHelpFormatter,
         description="One run of a rheometer cell (the wall-driven cell of the paper's Section "
                     "4.1, or the wall-free periodic cell). Outputs in OUT_DIR/<run id>/.")

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 from yade import O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, NewtonIntegrator, Vector3, utils
 
+from base.cli import OneLineParser
 from base.materials import GrainMaterial, MaterialError
 from capillary_law.yade_contact import contact_law
 
@@ -52,7 +53,7 @@ def drive(omega, a, b, speed, steps, every=10):
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="yade_scripts.two_grain", description=__doc__.splitlines()[0],
+    p = OneLineParser(prog="yade_scripts.two_grain", description=__doc__.splitlines()[0],
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--saturation", type=float, default=0.1,
                    help="water saturation S, a fraction in [0, 1]")
