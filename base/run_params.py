@@ -26,8 +26,8 @@ MIN_WINDOWS = 20
 WINDOWS_PER_CHUNK = 10
 """Windows between a run's progress lines, stopping tests and checkpoints."""
 PREPARATION_CALL_STEPS = 5000
-"""Steps per call of the periodic cell's preparation loop: its shearing loop starts at the first
-multiple of it after the shear has started."""
+"""Steps per call of the periodic cell's preparation loop; it ends when the shear starts (before
+the loop stop was added, a run's shearing loop started at the next multiple of it)."""
 SAMPLES_PER_WINDOW = 50
 """Stress samples averaged into one time-series row (one a step in windows shorter than that)."""
 MIN_WINDOW_STEPS = 5

@@ -32,15 +32,21 @@ from base.steady_state import series_statistics, steady_state
 
 
 
-def replay_stop(series: pd.DataFrame, params, window: int) -> pd.DataFrame:
+def replay_stop(series: pd.DataFrame, params, window: int,
+                loop_start: int | None = None) -> pd.DataFrame:
     """The rows a run of ``series`` keeps under the stopping rule: its shearing loop starts at
-    step 0 (wall cell) or at the first multiple of ``PREPARATION_CALL_STEPS`` after the shear
-    started (periodic cell), a chunk ends every ``WINDOWS_PER_CHUNK`` windows from there (the
-    window ending at a chunk's end is written after it), and the run stops at the first chunk end
-    past ``min_strain`` where the rows written so far are converged."""
+    ``loop_start`` (a summary's ``loop_start_step``; runs made before it was recorded: step 0 in
+    the wall cell, the first multiple of ``PREPARATION_CALL_STEPS`` after the shear started in
+    the periodic cell), a chunk ends every ``WINDOWS_PER_CHUNK`` windows from there (a window
+    ending at a chunk's end is written after it), and the run stops at the first chunk end past
+    ``min_strain`` where the rows written so far are converged."""
     shear_start = int(series.step.iloc[0]) - window
-    start = 0 if params.cell == "walls" else \
-        math.ceil(shear_start / PREPARATION_CALL_STEPS) * PREPARATION_CALL_STEPS
+    if loop_start is not None:
+        start = loop_start
+    elif params.cell == "walls":
+        start = 0
+    else:
+        start = math.ceil(shear_start / PREPARATION_CALL_STEPS) * PREPARATION_CALL_STEPS
     strain_per_step = (series.strain.iloc[-1] - series.strain.iloc[0]) / \
         (series.step.iloc[-1] - series.step.iloc[0])
     chunk = WINDOWS_PER_CHUNK * window
@@ -69,8 +75,8 @@ def repair(run_dir: Path, write: bool) -> str | None:
     window = int(recorded["window_steps"])
     corrected = series[~repeated].reset_index(drop=True)
     run_folder.check_windows(corrected, window, run_dir / SERIES)
-    kept = replay_stop(corrected, params, window)
     summary = run_folder.read_json(run_dir / SUMMARY)
+    kept = replay_stop(corrected, params, window, summary.get("loop_start_step"))
     stats = series_statistics(kept, params.normal_stress_Pa, summary["shear_rate_1_s"],
                               params.target_rel_error)
     old = {k: summary[k] for k in ("friction_coefficient", "steps", "converged")}

@@ -54,15 +54,15 @@ def test_wet_contacts_carry_more_than_sigma(tmp_path):
 
 
 def test_saturated_cell_without_gravity_has_no_body_force(tmp_path):
-    """Buoyancy answers gravity; in the gravity-free periodic cell it must not push the grains."""
-    p = RunParams(**{**QUICK, "saturation": 0.5, "strain_limit": 1.0, "min_strain": 1.0},
-                  out_dir=str(tmp_path))
-    s = runner.run(p, quiet=True)
-    assert s["regime"] == "saturated" and s["buoyancy_force_N"] == 0.0  # recorded as applied
-    grains = [b for b in O.bodies if b.dynamic]
-    # a buoyancy left on accelerates them all at (rho_w / rho_p) g: 0.04 m/s by the end here
-    mean_vy = sum(b.state.vel[1] for b in grains) / len(grains)
-    assert abs(mean_vy) < 0.01 * s["shear_rate_1_s"] * s["cell_size_m"][1]
+    """Buoyancy answers gravity; in the gravity-free periodic cell it must not push the grains:
+    a saturated run is the dry run, window for window (same seed, same contact law)."""
+    def run(S):
+        p = RunParams(**{**QUICK, "saturation": S, "strain_limit": 1.0, "min_strain": 1.0},
+                      out_dir=str(tmp_path))
+        return runner.run(p, quiet=True), pd.read_csv(tmp_path / p.identifier() / "timeseries.csv")
+    (saturated, wet_series), (dry, dry_series) = run(0.5), run(0.0)
+    assert saturated["regime"] == "saturated" and saturated["buoyancy_force_N"] == 0.0
+    pd.testing.assert_frame_equal(wet_series, dry_series)
 
 
 def test_the_stress_parts_add_up_to_the_total(tmp_path):

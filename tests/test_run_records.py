@@ -81,7 +81,9 @@ def test_the_replayed_stopping_rule_ends_every_unrepaired_run_where_it_ended():
         recorded = run_folder.check_params(path.parent)
         params = run_folder.run_params_of(recorded, path.parent / "params.json")
         series = pd.read_csv(path.parent / "timeseries.csv")
-        kept = replay_stop(series, params, int(recorded["window_steps"]))
+        summary = json.loads(path.read_text())
+        kept = replay_stop(series, params, int(recorded["window_steps"]),
+                           summary.get("loop_start_step"))
         if len(kept) != len(series):
             wrong.append(f"{path.parent.name}: replay stops after {len(kept)} of {len(series)}")
     assert not wrong, "\n".join(wrong)

@@ -116,6 +116,7 @@ class PeriodicCell(RheometerCell):
             runner.dead = False
             runner.iterLast = O.iter
         self.restore()
+        O.pause()  # the preparation's O.run ends here: the runner's chunks start with the shear
 
     def restore(self) -> None:
         tags = O.tags.keys()

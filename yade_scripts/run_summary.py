@@ -47,6 +47,7 @@ def summarise(cell: RheometerCell, wall_time: float, session_wall: float, steps_
         "inertia_number": inertia(rate), "bulk_inertia_number": inertia(bulk_rate),
         **stats,
         "seed": p.seed, "time_step_s": cell.time_step, "steps": steps,
+        "loop_start_step": int(O.tags["loop_start_step"]),
         "wall_time_s": wall_time, "particle_steps_per_s": spheres * steps_run / session_wall,
         **cell.summary_extras(steady),
         "provenance": provenance(p.to_dict(), yade_version=yade.config.version),

@@ -79,6 +79,7 @@ def _start_or_resume(params: RunParams, run_dir: Path, quiet: bool) -> Rheometer
              "window_steps": cell.window_steps,
              "material_values": run_folder.material_values(params.material)}, indent=2) + "\n")
         cell.build()
+        O.tags["loop_start_step"] = str(O.iter)
     cell.apply_loads()
     cell.activate()
     return cell
