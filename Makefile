@@ -18,7 +18,7 @@ SHEAR_CELL = yade_scripts/shear_cell.py
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
         sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
-        sim-true3d seed-scatter long-strain check-runs report
+        sim-true3d seed-scatter long-strain check-runs report sim-rheology
 
 ## help: list the targets
 help:
@@ -124,6 +124,11 @@ check-runs:
 ## report: REPORT.md and REPORT.html, what holds, from the committed results, seconds
 report:
 	$(PYTHON) -m postprocess.report
+
+## sim-rheology: the saturation-law campaign of the wall-free cell (yade_scripts/tables/
+##        saturation_law.table, about 12 h of one job); rows done are skipped
+sim-rheology:
+	$(MAKE) batch TABLE=yade_scripts/tables/saturation_law.table
 
 ## campaign-status: rows done, started and to do per batch table, and the wall time spent
 campaign-status:

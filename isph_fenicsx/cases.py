@@ -12,7 +12,6 @@ from (0.10, 0.10) to (0.20, 0) m (45 degrees), i.e. the Fig. 15 column with its 
 from __future__ import annotations
 
 from base.materials import GrainMaterial, read_material_file
-from base.paper import PAPER_SATURATIONS
 
 from .geometry import Domain, rectangle_column, trapezoid_column
 from .rheology import Regularisation, bulk_density, parse_rheology
@@ -55,18 +54,20 @@ def fig17_config(case: str, cells_per_metre: float, t_max: float = FIG17_T_MAX,
                  slip_length: float = SLIP_LENGTH, out_dir: str | None = None,
                  saturation: float | None = None,
                  regularisation: Regularisation = Regularisation()) -> CollapseConfig:
-    """Trapezoid of the Table 1 sand for one rheology; saturation from the preset by default.
+    """Trapezoid of the Table 1 sand for one rheology; the saturation of Eq. (26) is the one the
+    law was fitted at (a paper preset's or a fitted file's) unless ``saturation`` is given.
 
-    The S >= S_crit case uses S = S_crit = 34.2 % in Eq. (26) (the lowest saturation of the regime
-    the Table 3 coefficients describe). A ``file:`` or ``mu-i:`` rheology needs ``saturation``.
+    The S >= S_crit case uses S = S_crit = 34.14 % (the lowest saturation of the regime the
+    Table 3 coefficients describe). A ``mu-i:`` law, or a file without a saturation, needs
+    ``saturation``.
     """
     sand = GrainMaterial.load("table1_sand")
     law = parse_rheology(case, sand.particle_diameter_m,
                          sand.particle_density_kg_m3).with_regularisation(regularisation)
     if saturation is None:
-        saturation = PAPER_SATURATIONS.get(case)
+        saturation = law.saturation
     if saturation is None:
-        raise ConfigError(f"rheology {case!r} is not a paper preset: give its saturation")
+        raise ConfigError(f"rheology {case!r} states no saturation: give its saturation")
     rho = bulk_density(sand.porosity, sand.particle_density_kg_m3, saturation, sand.water_density_kg_m3)
     return CollapseConfig(
         domain=FIG17_DOMAIN, shape=trapezoid_column(*TRAPEZOID), rheology=law, granular_density=rho,

@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from base.paper import PAPER_POWER_LAWS
+from base.paper import PAPER_POWER_LAWS, PAPER_SATURATIONS
 
 class RheologyError(ValueError):
     """A rheology specification that cannot be used."""
@@ -81,6 +81,8 @@ class Rheology:
     grain_diameter_m: float
     grain_density_kg_m3: float
     regularisation: Regularisation = Regularisation()
+    saturation: float | None = None
+    """The saturation the law was fitted at (a paper preset's, or a fitted file's), if known."""
 
     def __post_init__(self):
         if self.kind not in ("power", "mu-i"):
@@ -146,7 +148,8 @@ def _read_fit_file(path: Path) -> Rheology:
         raise RheologyError(f"rheology file {path}: missing keys {', '.join(missing)}")
     return Rheology(name=f"file:{path}", kind="power", coefficients=(float(data["A"]), float(data["B"])),
                     grain_diameter_m=float(data["grain_diameter_m"]),
-                    grain_density_kg_m3=float(data["grain_density_kg_m3"]))
+                    grain_density_kg_m3=float(data["grain_density_kg_m3"]),
+                    saturation=float(data["saturation"]) if "saturation" in data else None)
 
 
 def _parse_mu_i(spec: str, grain_diameter_m: float, grain_density_kg_m3: float) -> Rheology:
@@ -170,7 +173,8 @@ def parse_rheology(spec: str, grain_diameter_m: float = 1.0e-3,
     """
     if spec in PAPER_POWER_LAWS:
         return Rheology(name=spec, kind="power", coefficients=PAPER_POWER_LAWS[spec],
-                        grain_diameter_m=grain_diameter_m, grain_density_kg_m3=grain_density_kg_m3)
+                        grain_diameter_m=grain_diameter_m, grain_density_kg_m3=grain_density_kg_m3,
+                        saturation=PAPER_SATURATIONS[spec])
     if spec.startswith("file:"):
         return _read_fit_file(Path(spec[len("file:"):]))
     if spec.startswith("mu-i:"):

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from base.saturation import S_CRIT
+from base.saturation import regime
 from postprocess.collect import load_summaries
 from base.provenance import ROOT, write_with_provenance
 from base.run_folder import SUMMARY
@@ -42,14 +42,10 @@ TABLES = ROOT / "yade_scripts" / "tables"
 FIELDS = {f.name for f in fields(RunParams)}
 
 
-def wetness(saturation: float) -> str:
-    return "dry" if saturation == 0 else ("pendular" if saturation < S_CRIT else "saturated")
-
-
 def size_key(p: RunParams) -> tuple:
     """Runs with equal keys cost the same per step."""
     shape = (p.case, p.n_z) if p.cell == "walls" else (p.n_grains,)
-    return (p.cell, *shape, wetness(p.saturation))
+    return (p.cell, *shape, regime(p.saturation))
 
 
 class CostModel:

@@ -17,6 +17,7 @@ import pandas as pd
 from postprocess import claims
 from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
 from postprocess.fits import fit_friction_law
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.provenance import (ROOT, read_result, write_text_with_provenance,
                              write_with_provenance)
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
@@ -30,9 +31,9 @@ VALUES = ["friction_coefficient", "friction_coefficient_stderr", "apparent_visco
 
 def both_cells(runs: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     frame = campaign_runs(load_summaries(runs))
-    periodic = select(frame, cell="periodic", normal_stress_Pa=1000.0)
+    periodic = select(frame, cell="periodic", normal_stress_Pa=PAPER_NORMAL_STRESS_PA)
     periodic = periodic[(periodic.n_particles == 1000) & (periodic.packing == "random")]
-    walls = select(frame, cell="walls", case=2, n_z=1, normal_stress_Pa=1000.0)
+    walls = select(frame, cell="walls", case=2, n_z=1, normal_stress_Pa=PAPER_NORMAL_STRESS_PA)
     return (periodic[["normal_stress_Pa", *POINT, *VALUES]].sort_values(POINT),
             walls[["normal_stress_Pa", *POINT, *VALUES]].sort_values(POINT))
 
@@ -69,7 +70,7 @@ def main(argv=None) -> None:
     args = collect_arguments(argv, __doc__.splitlines()[0])
     if args.collect:
         periodic, walls = both_cells(args.runs)
-        params = {"runs": str(args.runs), "sigma_Pa": 1000.0}
+        params = {"runs": str(args.runs), "sigma_Pa": PAPER_NORMAL_STRESS_PA}
         write_with_provenance(periodic, RESULTS / "periodic_sweep.csv", params)
         write_with_provenance(walls, RESULTS / "cell_walls.csv", params)
         write_with_provenance(comparison(periodic, walls), RESULTS / "cell_comparison.csv", params)

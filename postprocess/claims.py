@@ -12,7 +12,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from base.saturation import S_CRIT
+from base.paper import PAPER_NORMAL_STRESS_PA
+from base.saturation import PENDULAR, SATURATED, regime
 
 MU, ERR = "apparent_viscosity_Pa_s", "apparent_viscosity_stderr_Pa_s"
 
@@ -98,7 +99,7 @@ def _pendular(runs: pd.DataFrame, sigma: float, text: str, breaking, min_wet: in
     """Check the claim at every I with a dry run and ``min_wet`` or more pendular runs;
     ``breaking(dry, wet)`` lists the saturations that break it. The evidence lists every run."""
     lines, broken, checked = [], [], 0
-    for inertia, dry, wet in _with_dry(runs, sigma, lambda S: (S > 0) & (S < S_CRIT), min_wet):
+    for inertia, dry, wet in _with_dry(runs, sigma, lambda S: [regime(s) == PENDULAR for s in S], min_wet):
         checked += 1
         broken += [f"S = {100 * s:g} % at I = {inertia:g}" for s in breaking(dry, wet)]
         lines.append(f"I = {inertia:g}: dry {_fmt(dry[MU], dry[ERR])}; " + ", ".join(
@@ -111,13 +112,13 @@ def _pendular(runs: pd.DataFrame, sigma: float, text: str, breaking, min_wet: in
     return Claim(text, verdict, "; ".join(lines) + tail)
 
 
-def wet_above_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
+def wet_above_dry(runs: pd.DataFrame, sigma: float = PAPER_NORMAL_STRESS_PA) -> Claim:
     return _pendular(runs, sigma, f"below S_crit, wet viscosity exceeds dry{_at(sigma)}",
                      lambda dry, wet: [s for s, row in wet.iterrows() if not _greater(row, dry)],
                      min_wet=1)
 
 
-def wet_rises_with_saturation(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
+def wet_rises_with_saturation(runs: pd.DataFrame, sigma: float = PAPER_NORMAL_STRESS_PA) -> Claim:
     """Each pendular S against the next one up: a run not above its lower neighbour breaks it."""
     return _pendular(runs, sigma, f"below S_crit, wet viscosity rises with S{_at(sigma)}",
                      lambda dry, wet: [s for (_, a), (s, b) in zip(wet.iloc[:-1].iterrows(),
@@ -126,10 +127,10 @@ def wet_rises_with_saturation(runs: pd.DataFrame, sigma: float = 1000.0) -> Clai
                      min_wet=2)
 
 
-def saturated_below_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
+def saturated_below_dry(runs: pd.DataFrame, sigma: float = PAPER_NORMAL_STRESS_PA) -> Claim:
     text = f"above S_crit, viscosity drops below the dry one{_at(sigma)}"
     lines, ok, checked = [], True, 0
-    for inertia, dry, saturated in _with_dry(runs, sigma, lambda S: S >= S_CRIT):
+    for inertia, dry, saturated in _with_dry(runs, sigma, lambda S: [regime(s) == SATURATED for s in S]):
         for s, row in saturated.iterrows():
             checked += 1
             ok &= _greater(dry, row)
@@ -140,7 +141,7 @@ def saturated_below_dry(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
     return Claim(text, _verdict(ok), "; ".join(lines) + " (Pa s)")
 
 
-def spread_shrinks_with_inertia(runs: pd.DataFrame, sigma: float = 1000.0) -> Claim:
+def spread_shrinks_with_inertia(runs: pd.DataFrame, sigma: float = PAPER_NORMAL_STRESS_PA) -> Claim:
     """The spread of each I is taken over the saturations run at every such I, so that an I
     with more saturations (Fig. 12's) is compared like with like."""
     text = f"the difference between saturations shrinks as I grows{_at(sigma)}"
@@ -167,7 +168,7 @@ WET_CLAIMS = (wet_above_dry, wet_rises_with_saturation, saturated_below_dry,
 
 def wet_checks(runs: pd.DataFrame) -> list[Claim]:
     """The ``WET_CLAIMS`` at every normal stress of the wet runs (1 kPa if there are none)."""
-    stresses = sorted(runs[runs.saturation > 0].normal_stress_Pa.unique()) or [1000.0]
+    stresses = sorted(runs[runs.saturation > 0].normal_stress_Pa.unique()) or [PAPER_NORMAL_STRESS_PA]
     return [check(runs, sigma) for sigma in stresses for check in WET_CLAIMS]
 
 
@@ -176,7 +177,7 @@ def wet_markdown(runs: pd.DataFrame, title: str) -> str:
     return markdown([check(runs) for check in WET_CLAIMS], title)
 
 
-def per_seed(runs: pd.DataFrame, sigma: float = 1000.0) -> list[Claim]:
+def per_seed(runs: pd.DataFrame, sigma: float = PAPER_NORMAL_STRESS_PA) -> list[Claim]:
     """The pendular claims on each seed's runs alone (``runs`` has a ``seed`` column), so that
     a verdict that one seed's flow state decides shows as verdicts that differ between seeds."""
     return [replace(claim, text=f"seed {seed}: {claim.text}")

@@ -16,6 +16,7 @@ import pandas as pd
 
 from postprocess.collect import campaign_runs, load_summaries, select
 from postprocess.fits import fit_power_law
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.figures import save_figure
 from base.provenance import ROOT, write_with_provenance
 from postprocess.rheometer_plots import errorbar_series, figure_main, log_inertia, paper_law
@@ -33,7 +34,7 @@ COLUMNS = ["run_id", "n_z", "inertia_number", "bulk_inertia_number", "shear_rate
 
 def collect(runs: Path) -> pd.DataFrame:
     frame = select(campaign_runs(load_summaries(runs)), cell="walls", case=2, saturation=0.0,
-                   normal_stress_Pa=1000.0)
+                   normal_stress_Pa=PAPER_NORMAL_STRESS_PA)
     return frame[COLUMNS].sort_values(["n_z", "inertia_number"])
 
 
@@ -72,7 +73,7 @@ def plot(frame: pd.DataFrame) -> None:
 
 
 def main(argv=None) -> None:
-    figure_main(argv, __doc__.splitlines()[0], CSV, collect, plot, {"case": 2, "saturation": 0.0, "sigma_Pa": 1000.0})
+    figure_main(argv, __doc__.splitlines()[0], CSV, collect, plot, {"case": 2, "saturation": 0.0, "sigma_Pa": PAPER_NORMAL_STRESS_PA})
 
 
 if __name__ == "__main__":

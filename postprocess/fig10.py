@@ -29,7 +29,7 @@ COLUMNS = ["run_id", "case", "n_particles", "n_x", "n_y", "shear_rate_1_s", "ine
 
 def collect(runs: Path) -> pd.DataFrame:
     frame = select(campaign_runs(load_summaries(runs)), cell="walls", n_z=1, saturation=0.0,
-                   normal_stress_Pa=1000.0)
+                   normal_stress_Pa=PAPER_NORMAL_STRESS_PA)
     return frame[COLUMNS].sort_values(["case", "shear_rate_1_s"])
 
 
@@ -53,7 +53,7 @@ def plot(frame: pd.DataFrame) -> None:
 
 
 def main(argv=None) -> None:
-    figure_main(argv, __doc__.splitlines()[0], CSV, collect, plot, {"n_z": 1, "saturation": 0.0, "sigma_Pa": 1000.0})
+    figure_main(argv, __doc__.splitlines()[0], CSV, collect, plot, {"n_z": 1, "saturation": 0.0, "sigma_Pa": PAPER_NORMAL_STRESS_PA})
 
 
 if __name__ == "__main__":

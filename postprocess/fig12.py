@@ -10,6 +10,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.saturation import S_CRIT
 from postprocess.collect import select
 from postprocess.paper_geometry import paper_runs, with_paper
@@ -18,7 +19,7 @@ from base.provenance import ROOT
 from postprocess.rheometer_plots import errorbar_series, figure_main
 
 CSV = ROOT / "results" / "fig12.csv"
-INERTIA, SIGMA = 8e-3, 1000.0
+INERTIA, SIGMA = 8e-3, PAPER_NORMAL_STRESS_PA
 
 
 def collect(runs) -> pd.DataFrame:

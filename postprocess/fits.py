@@ -65,7 +65,10 @@ def _check(x, y, err, minimum):
     return x, y, err
 
 
-def _fit(model, x, y, err, p0, names, bounds=(-np.inf, np.inf)) -> Fit:
+def fit_model(model, x, y, err, p0, names, bounds=(-np.inf, np.inf)) -> Fit:
+    """Weighted least squares of ``model(x, *params)`` on ``y`` with errors ``err``: the fit with
+    95 % intervals (covariance scaled by the reduced chi-square, Student's t with n - p degrees of
+    freedom) and the parameters that ended on a bound."""
     values, cov = optimize.curve_fit(model, x, y, p0=p0, sigma=err, absolute_sigma=False,
                                      bounds=bounds, maxfev=20000)
     dof = y.size - len(values)
@@ -85,7 +88,7 @@ def fit_power_law(inertia, viscosity, viscosity_err=None) -> Fit:
     x, y, err = _check(inertia, viscosity, viscosity_err, 3)
     if np.any(y <= 0):
         raise ValueError("a power law needs positive viscosities")
-    logfit = _fit(lambda lx, la, b: la - b * lx, np.log(x), np.log(y), err / y,
+    logfit = fit_model(lambda lx, la, b: la - b * lx, np.log(x), np.log(y), err / y,
                   (0.0, 1.0), ("logA", "B"))
     log_a, b = logfit.values
     (low_log_a, high_log_a), b_interval = logfit.ci95
@@ -102,7 +105,7 @@ def friction_law(inertia, mu_s, mu_2, inertia_0):
 def fit_friction_law(inertia, friction, friction_err=None) -> Fit:
     x, y, err = _check(inertia, friction, friction_err, 4)
     p0 = (float(y.min()), float(y.max()) + 0.1, float(np.median(x)))
-    return _fit(friction_law, x, y, err, p0, ("mu_s", "mu_2", "I0"),
+    return fit_model(friction_law, x, y, err, p0, ("mu_s", "mu_2", "I0"),
                 bounds=([-2.0, -2.0, 1e-8], [5.0, 5.0, 10.0]))
 
 
@@ -119,6 +122,6 @@ def fit_cohesive_friction_law(inertia, normal_stress, friction, friction_err=Non
     if stress.shape != x.shape or np.any(stress <= 0) or np.unique(stress).size < 2:
         raise ValueError("a cohesion needs positive normal stresses, two or more distinct ones")
     p0 = (float(y.min()), float(y.max()) + 0.1, float(np.median(x)), 0.0)
-    return _fit(cohesive_friction_law, np.vstack([x, stress]), y, err, p0,
+    return fit_model(cohesive_friction_law, np.vstack([x, stress]), y, err, p0,
                 ("mu_s", "mu_2", "I0", "cohesion"),
                 bounds=([-2.0, -2.0, 1e-8, -1e5], [5.0, 5.0, 10.0, 1e5]))

@@ -21,6 +21,7 @@ import pandas as pd
 
 from postprocess import long_strain
 from postprocess.collect import POINT, load_summaries, select
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.figures import save_figure
 from base.provenance import ROOT, stop, write_with_provenance
 from postprocess.rheometer_plots import draw_strain_series
@@ -32,7 +33,7 @@ QUANTITIES = {"friction_coefficient": "friction_coefficient_stderr",
 
 def standard_runs(frame: pd.DataFrame) -> pd.DataFrame:
     """The runs of the standard settings at 1 kPa, any seed."""
-    return select(long_strain.standard_runs(frame), normal_stress_Pa=1000.0)
+    return select(long_strain.standard_runs(frame), normal_stress_Pa=PAPER_NORMAL_STRESS_PA)
 
 
 def seeded_runs(standard: pd.DataFrame) -> pd.DataFrame:
@@ -96,7 +97,7 @@ def main(argv=None) -> None:
     if runs.empty:
         stop("no point run with two or more seeds under runs/: "
              "make batch TABLE=yade_scripts/tables/seed_check.table")
-    params = {"runs": "runs", "case": 2, "n_z": 1, "sigma_Pa": 1000.0}
+    params = {"runs": "runs", "case": 2, "n_z": 1, "sigma_Pa": PAPER_NORMAL_STRESS_PA}
     write_with_provenance(runs, RESULTS / "seed_runs.csv", params)
     table = scatter(runs)
     write_with_provenance(table, RESULTS / "seed_scatter.csv", params)

@@ -18,6 +18,7 @@ import pandas as pd
 
 from postprocess import claims
 from postprocess.collect import POINT, campaign_runs, load_summaries, paired, select
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.provenance import (ROOT, read_result, write_text_with_provenance,
                              write_with_provenance)
 from postprocess.rheometer_plots import collect_arguments, friction_and_viscosity
@@ -43,7 +44,7 @@ def collect(runs: Path, table: Path = TABLE) -> pd.DataFrame:
     """Runs of both cells at the table's (S, I) pairs; a pair not yet run in one cell is kept in
     the other's rows (the comparison pairs only those both cells ran)."""
     frame = select(campaign_runs(load_summaries(runs)), cell="walls", case=2,
-                   normal_stress_Pa=1000.0)
+                   normal_stress_Pa=PAPER_NORMAL_STRESS_PA)
     frame = frame[frame.n_z.isin(list(CELLS))]
     points = table_points(table)
     at_table = [(round(s, 6), round(i, 9)) in points
@@ -89,7 +90,7 @@ def main(argv=None) -> None:
     if args.collect:
         frame = collect(args.runs)
         params = {"runs": str(args.runs), "table": str(TABLE.relative_to(ROOT)),
-                  "sigma_Pa": 1000.0, "case": 2}
+                  "sigma_Pa": PAPER_NORMAL_STRESS_PA, "case": 2}
         write_with_provenance(frame, CSV, params)
         write_with_provenance(comparison(frame), RESULTS / "true3d_comparison.csv", params)
         write_text_with_provenance(claims_table(frame), RESULTS / "true3d_claims.md", params)

@@ -1,0 +1,227 @@
+"""The saturation-based rheology from the wall-free periodic cell: candidate laws, cross-validated.
+
+    /usr/bin/python3 -m postprocess.saturation_law [--runs runs]
+
+Data: the periodic-cell runs of ``yade_scripts/tables/saturation_law.table`` (1000 grains, dense
+random packing, the Table 1 sand), one point per (S, sigma, I). A point run with several seeds
+takes their mean, with the larger of the seeds' standard error and the runs' own; a point run
+with one seed takes its run's error times the median ratio of seed scatter to run error found
+at the points run with several (``seed_scatter_factor``), so that every error bar carries the
+seed scatter.
+
+Candidate laws for tau/sigma (``FORMS``), each fitted by weighted least squares on tau/sigma:
+
+- ``power``: the paper's Eq. 25 per saturation, apparent viscosity A I^-B, so that
+  tau/sigma = A I^(1-B) / (d sqrt(rho_p sigma));
+- ``mu_i``: mu(I) = mu_s + (mu_2 - mu_s) / (1 + I0 / I) per saturation (Jop, Forterre &
+  Pouliquen 2006);
+- ``cohesive``: tau = c(S) + mu(I) sigma per saturation;
+- ``effective_stress``: tau = mu(I*) (sigma + k sigma_R) with the bridges' Rumpf stress
+  sigma_R = phi Z_b F_cap / (pi d^2) of each run and I* = I sqrt(sigma / (sigma + k sigma_R));
+  one mu(I) and one k for every saturation;
+- ``rumpf_cohesion``: tau = mu(I) sigma + k sigma_R, a cohesion set by the bridge stress,
+  independent of sigma (the Mohr-Coulomb picture Badetti et al. 2018, Eur. Phys. J. E 41, 68,
+  report for P* >= 2); one mu(I) and one k for every saturation.
+
+Each form is ranked by how well it predicts a normal stress left out of its fit
+(``cross_validate``: fit on the other stresses, rms of ln(predicted / measured) tau/sigma at the
+left-out one). Writes ``results/saturation_law_points.csv``, ``saturation_law_fits.csv`` and
+``saturation_law_cv.csv``.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from base.materials import GrainMaterial
+from base.provenance import ROOT, stop, write_with_provenance
+from base.run_folder import RunFolderError
+from postprocess.collect import load_summaries, select
+from postprocess.fits import fit_model, friction_law
+
+RESULTS = ROOT / "results"
+POINT = ["saturation", "normal_stress_Pa", "inertia_number"]
+CAMPAIGN = {"cell": "periodic", "packing": "random", "n_particles": 1000,
+            "material": "table1_sand"}
+"""The runs of the campaign: the wall-free cell, its standard specimen and grains."""
+
+
+def campaign_points(runs: pd.DataFrame) -> tuple[pd.DataFrame, float]:
+    """One row per (S, sigma, I): mean tau/sigma over seeds, its error with the seed scatter,
+    the mean Rumpf stress, bridge coordination and packing; and the seed-scatter factor."""
+    rows, ratios = [], []
+    for key, group in runs.groupby(POINT):
+        mu, se = group.friction_coefficient.to_numpy(), group.friction_coefficient_stderr
+        run_error = float(np.sqrt(np.mean(se.to_numpy() ** 2)))
+        seed_error = float(mu.std(ddof=1) / math.sqrt(len(mu))) if len(mu) > 1 else math.nan
+        if len(mu) > 1:
+            ratios.append(mu.std(ddof=1) / run_error)
+        rows.append({**dict(zip(POINT, key)), "seeds": len(mu),
+                     "friction_coefficient": float(mu.mean()), "run_error": run_error,
+                     "seed_error": seed_error,
+                     "rumpf_stress_Pa": float(group.rumpf_stress_Pa.mean()),
+                     "bridge_coordination": float(group.bridge_coordination.mean()),
+                     "packing_fraction": float(group.packing_fraction.mean()),
+                     "capillary_force_N": float(group.capillary_force_N.iloc[0]),
+                     "shear_rate_1_s": float(group.shear_rate_1_s.mean())})
+    points = pd.DataFrame(rows)
+    factor = max(1.0, float(np.median(ratios))) if ratios else 1.0
+    single = points.seeds == 1
+    points["error"] = np.where(single, points.run_error * factor,
+                               np.fmax(points.seed_error, points.run_error / np.sqrt(points.seeds)))
+    return points, factor
+
+
+@dataclass(frozen=True)
+class Form:
+    """A candidate law: ``model(points, *params)`` gives tau/sigma; fitted per saturation or
+    once for all."""
+
+    name: str
+    params: tuple[str, ...]
+    model: Callable
+    per_saturation: bool
+    p0: Callable[[pd.DataFrame], tuple]
+    bounds: tuple
+    min_stresses: int = 1
+    """Distinct normal stresses a fit needs (a cohesion needs two)."""
+
+
+def _power(points, A, B):
+    m = GrainMaterial.load(CAMPAIGN["material"])
+    return A * points.inertia_number ** (1 - B) / (
+        m.particle_diameter_m * np.sqrt(m.particle_density_kg_m3 * points.normal_stress_Pa))
+
+
+def _mu_i(points, mu_s, mu_2, I0):
+    return friction_law(points.inertia_number, mu_s, mu_2, I0)
+
+
+def _cohesive(points, mu_s, mu_2, I0, c):
+    return _mu_i(points, mu_s, mu_2, I0) + c / points.normal_stress_Pa
+
+
+def _effective_stress(points, mu_s, mu_2, I0, k):
+    boost = 1.0 + k * points.rumpf_stress_Pa / points.normal_stress_Pa
+    return friction_law(points.inertia_number / np.sqrt(boost), mu_s, mu_2, I0) * boost
+
+
+def _rumpf_cohesion(points, mu_s, mu_2, I0, k):
+    return _mu_i(points, mu_s, mu_2, I0) + k * points.rumpf_stress_Pa / points.normal_stress_Pa
+
+
+def _mu_i_start(points):
+    return (float(points.friction_coefficient.min()), float(points.friction_coefficient.max())
+            + 0.1, float(points.inertia_number.median()))
+
+
+FRICTION_BOUNDS = ([0.0, 0.0, 1e-6], [3.0, 5.0, 10.0])
+FORMS = (
+    Form("power", ("A", "B"), _power, True, lambda p: (1.0, 1.0), ([1e-9, -2.0], [1e6, 4.0])),
+    Form("mu_i", ("mu_s", "mu_2", "I0"), _mu_i, True, _mu_i_start, FRICTION_BOUNDS),
+    Form("cohesive", ("mu_s", "mu_2", "I0", "c_Pa"), _cohesive, True,
+         lambda p: (*_mu_i_start(p), 0.0), ([0.0, 0.0, 1e-6, -1e5], [3.0, 5.0, 10.0, 1e5]), 2),
+    Form("effective_stress", ("mu_s", "mu_2", "I0", "k"), _effective_stress, False,
+         lambda p: (0.35, 0.7, 0.3, 0.5), ([0.0, 0.0, 1e-6, 0.0], [3.0, 5.0, 10.0, 20.0])),
+    Form("rumpf_cohesion", ("mu_s", "mu_2", "I0", "k"), _rumpf_cohesion, False,
+         lambda p: (0.35, 0.7, 0.3, 0.5), ([0.0, 0.0, 1e-6, 0.0], [3.0, 5.0, 10.0, 20.0])),
+)
+
+
+def groups(form: Form, points: pd.DataFrame):
+    """The data sets a form is fitted on: (saturation, its points) per saturation, or
+    (None, all points) for a form with one fit for every saturation."""
+    if form.per_saturation:
+        yield from points.groupby("saturation")
+    else:
+        yield None, points
+
+
+def fit_form(form: Form, points: pd.DataFrame) -> dict:
+    """The form's fits on ``points``, keyed as ``groups`` names them; a data set too small for
+    the form (too few points, or normal stresses where it needs a cohesion) gets none."""
+    fits = {}
+    for S, data in groups(form, points):
+        if data.normal_stress_Pa.nunique() < form.min_stresses or len(data) <= len(form.params):
+            continue
+        fits[S] = fit_model(lambda _, *p, d=data: form.model(d, *p).to_numpy(),
+                            np.arange(len(data)), data.friction_coefficient.to_numpy(),
+                            data.error.to_numpy(), form.p0(data), form.params, form.bounds)
+    return fits
+
+
+def predict(form: Form, fits: dict, points: pd.DataFrame) -> np.ndarray:
+    """tau/sigma the fitted form predicts at ``points`` (NaN where it has no fit)."""
+    out = pd.Series(np.nan, index=points.index)
+    for S, data in groups(form, points):
+        if S in fits:
+            out[data.index] = form.model(data, *fits[S].values)
+    return out.to_numpy()
+
+
+def cross_validate(form: Form, points: pd.DataFrame) -> pd.DataFrame:
+    """Per left-out normal stress: points predicted and the rms of ln(predicted / measured)."""
+    rows = []
+    for sigma in sorted(points.normal_stress_Pa.unique()):
+        train, test = points[points.normal_stress_Pa != sigma], points[points.normal_stress_Pa == sigma]
+        predicted = predict(form, fit_form(form, train), test)
+        ok = np.isfinite(predicted) & (predicted > 0)
+        log_error = np.log(predicted[ok] / test.friction_coefficient.to_numpy()[ok])
+        rows.append({"form": form.name, "left_out_stress_Pa": sigma, "points": int(ok.sum()),
+                     "points_not_predicted": int((~ok).sum()),
+                     "rms_log_error": float(np.sqrt(np.mean(log_error ** 2))) if ok.any()
+                     else math.nan})
+    return pd.DataFrame(rows)
+
+
+def ranking(cv: pd.DataFrame) -> pd.DataFrame:
+    """The forms, best first, by the rms log error over every left-out point."""
+    pooled = cv.assign(sq=cv.rms_log_error ** 2 * cv.points).groupby("form").agg(
+        points=("points", "sum"), not_predicted=("points_not_predicted", "sum"), sq=("sq", "sum"))
+    pooled["out_of_sample_rms_log_error"] = np.sqrt(pooled.sq / pooled.points)
+    return pooled.drop(columns="sq").sort_values("out_of_sample_rms_log_error").reset_index()
+
+
+def fits_table(points: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    for form in FORMS:
+        for S, fit in fit_form(form, points).items():
+            rows.append({"form": form.name, "saturation": "all" if S is None else S,
+                         **fit.to_dict()})
+    return pd.DataFrame(rows)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="postprocess.saturation_law", description=__doc__.splitlines()[0])
+    p.add_argument("--runs", type=Path, default=ROOT / "runs", help="folder of the run folders")
+    args = p.parse_args(argv)
+    try:
+        runs = select(load_summaries(args.runs), **CAMPAIGN)
+    except RunFolderError as err:
+        stop(f"saturation_law: {err}")
+    runs = runs[runs.dt_safety.isin([0.3]) | (runs.inertia_number >= 0.3)]
+    if runs.normal_stress_Pa.nunique() < 2:
+        stop(f"saturation_law: the periodic runs under {args.runs} hold "
+             f"{runs.normal_stress_Pa.nunique()} normal stress(es); cross-validation by stress "
+             "needs two or more (make sim-rheology)")
+    points, factor = campaign_points(runs)
+    write_with_provenance(points, RESULTS / "saturation_law_points.csv",
+                          {"runs": str(args.runs), "seed_scatter_factor": factor})
+    write_with_provenance(fits_table(points), RESULTS / "saturation_law_fits.csv",
+                          {"source": "results/saturation_law_points.csv"})
+    cv = pd.concat([cross_validate(form, points) for form in FORMS], ignore_index=True)
+    write_with_provenance(cv, RESULTS / "saturation_law_cv.csv",
+                          {"source": "results/saturation_law_points.csv"})
+    print(ranking(cv).to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

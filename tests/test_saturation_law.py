@@ -1,0 +1,72 @@
+"""The saturation-law fits: known coefficients recovered from synthetic data with the stated
+coverage, cross-validation that prefers the law the data came from, seed-scatter errors."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from postprocess import saturation_law as law
+
+TRUE = {"mu_s": 0.36, "mu_2": 0.95, "I0": 0.3, "k": 0.6}
+FORM = {form.name: form for form in law.FORMS}
+
+
+def synthetic_points(rng, noise=0.01, form="rumpf_cohesion"):
+    """Points on the campaign's grid; the Rumpf stress grows with S as the bridges' does."""
+    grid = [(S, sigma, I) for S in (0.0, 0.01, 0.05, 0.1, 0.3) for sigma in (300.0, 1e3, 3e3, 1e4)
+            for I in (3e-3, 1e-2, 3e-2, 0.1, 0.3)]
+    points = pd.DataFrame(grid, columns=law.POINT)
+    points["rumpf_stress_Pa"] = np.where(points.saturation > 0, 300.0 + 500.0 * points.saturation, 0.0)
+    exact = FORM[form].model(points, *TRUE.values())
+    points["error"] = noise * exact
+    points["friction_coefficient"] = exact + rng.normal(0.0, 1.0, len(points)) * points.error
+    return points
+
+
+@pytest.mark.parametrize("form", ["rumpf_cohesion", "effective_stress"])
+def test_a_fit_recovers_known_coefficients_with_the_stated_coverage(form):
+    rng = np.random.default_rng(1)
+    trials, inside = 60, {name: 0 for name in TRUE}
+    for _ in range(trials):
+        fit = law.fit_form(FORM[form], synthetic_points(rng, form=form))[None]
+        for name, value in TRUE.items():
+            inside[name] += fit.contains(name, value)
+    for name, hits in inside.items():  # 95 % intervals: 57 of 60 expected, 51 is 3 sigma below
+        assert hits >= 51, f"{form} {name}: {hits} of {trials} intervals hold the true value"
+
+
+def test_cross_validation_prefers_the_law_the_data_came_from():
+    points = synthetic_points(np.random.default_rng(2), noise=0.02)
+    cv = pd.concat([law.cross_validate(form, points) for form in law.FORMS])
+    ranked = law.ranking(cv)
+    assert ranked.form.iloc[0] == "rumpf_cohesion"
+    worst = ranked.set_index("form").out_of_sample_rms_log_error
+    assert worst["mu_i"] > 3 * worst["rumpf_cohesion"]  # a cohesion seen as friction fails elsewhere
+
+
+def test_a_cohesive_fit_needs_two_normal_stresses():
+    points = synthetic_points(np.random.default_rng(3))
+    one_stress = points[points.normal_stress_Pa == 1e3]
+    assert law.fit_form(FORM["cohesive"], one_stress) == {}
+    assert set(law.fit_form(FORM["cohesive"], points)) == set(points.saturation.unique())
+
+
+def test_without_bridges_the_cohesive_forms_reduce_to_mu_i():
+    points = synthetic_points(np.random.default_rng(4))
+    dry = points[points.saturation == 0]
+    mu_i = FORM["mu_i"].model(dry, TRUE["mu_s"], TRUE["mu_2"], TRUE["I0"])
+    for name in ("rumpf_cohesion", "effective_stress"):
+        np.testing.assert_allclose(FORM[name].model(dry, *TRUE.values()), mu_i, rtol=1e-12)
+
+
+def test_points_carry_the_seed_scatter():
+    runs = pd.DataFrame({
+        "saturation": [0.1] * 3 + [0.2], "normal_stress_Pa": 1e3, "inertia_number": 0.01,
+        "friction_coefficient": [0.60, 0.64, 0.68, 0.70],
+        "friction_coefficient_stderr": [0.01] * 4, "rumpf_stress_Pa": 400.0,
+        "bridge_coordination": 8.0, "packing_fraction": 0.58, "capillary_force_N": 3e-4,
+        "shear_rate_1_s": 6.0})
+    points, factor = law.campaign_points(runs)
+    assert factor == pytest.approx(0.04 / 0.01)  # seed std 0.04 against run errors of 0.01
+    three, one = points.iloc[0], points.iloc[1]
+    assert three.seeds == 3 and three.error == pytest.approx(0.04 / np.sqrt(3))
+    assert one.seeds == 1 and one.error == pytest.approx(0.01 * factor)
