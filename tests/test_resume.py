@@ -6,6 +6,7 @@ dynamics after a resume may part from it: YADE's saved scene is not bit-identica
 engine state). A damaged folder must stop the resume with one line and exit status 2.
 """
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -81,9 +82,16 @@ def test_a_resumed_run_repeats_the_uninterrupted_one_up_to_the_checkpoint(killed
                                   b[b.step <= checkpoint_step].reset_index(drop=True))
 
 
-def damaged_copy(tmp_path, damage):
-    """A folder killed after its checkpoint, then damaged by ``damage(folder)``."""
-    folder = kill_after_checkpoint(tmp_path, "damaged")
+@pytest.fixture(scope="module")
+def killed_folder(tmp_path_factory):
+    """A run folder killed after its first checkpoint (a template the tests copy)."""
+    return kill_after_checkpoint(tmp_path_factory.mktemp("killed"), "damaged")
+
+
+def resume_damaged(killed_folder, tmp_path, damage):
+    """Resume a copy of the killed folder after ``damage(folder)``."""
+    folder = tmp_path / killed_folder.name
+    shutil.copytree(killed_folder, folder)
     damage(folder)
     return shear_cell(tmp_path, "damaged")
 
@@ -96,8 +104,8 @@ def damaged_copy(tmp_path, damage):
     (lambda f: (f / CHECKPOINT).write_bytes((f / CHECKPOINT).read_bytes()[:1000]), CHECKPOINT),
 ], ids=["series deleted", "series truncated", "params deleted", "params garbage",
         "checkpoint truncated"])
-def test_a_damaged_folder_stops_the_resume_with_one_line(tmp_path, damage, named):
-    result = damaged_copy(tmp_path, damage)
+def test_a_damaged_folder_stops_the_resume_with_one_line(killed_folder, tmp_path, damage, named):
+    result = resume_damaged(killed_folder, tmp_path, damage)
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and named in lines[0] and "Traceback" not in result.stderr
