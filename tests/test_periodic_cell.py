@@ -4,7 +4,9 @@ import math
 import pandas as pd
 import pytest
 
-pytest.importorskip("yade")
+from tests.conftest import require_yade
+
+require_yade()
 from yade import O, utils  # noqa: E402
 from yade_scripts import runner  # noqa: E402
 from base.run_params import RunParams  # noqa: E402

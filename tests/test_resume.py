@@ -18,9 +18,9 @@ import pytest
 
 from base import run_folder
 from base.run_folder import CHECKPOINT, PARAMS, SERIES, RunFolderError
-from tests.conftest import ROOT
+from tests.conftest import ROOT, require_yade
 
-pytest.importorskip("yade")
+require_yade()
 
 ARGS = ["--case", "1", "--inertia-number", "0.05", "--strain-limit", "4", "--min-strain", "4",
         "--quiet"]

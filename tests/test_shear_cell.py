@@ -5,7 +5,9 @@ import math
 import pandas as pd
 import pytest
 
-pytest.importorskip("yade")
+from tests.conftest import require_yade
+
+require_yade()
 from yade_scripts import runner  # noqa: E402
 from base.run_folder import RunFolderError  # noqa: E402
 from base.run_params import RunParams, RunParamsError, read_table  # noqa: E402

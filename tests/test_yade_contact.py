@@ -4,10 +4,12 @@ import math
 import numpy as np
 import pytest
 
+from tests.conftest import require_yade
+
 from base.materials import GrainMaterial
 from base.saturation import S_CRIT
 
-pytest.importorskip("yade")
+require_yade()
 from capillary_law.yade_contact import contact_law  # noqa: E402
 from yade_scripts.two_grain import TIME_STEP as DT, build_pair, drive  # noqa: E402
 
