@@ -31,6 +31,7 @@ left-out one). Writes ``results/saturation_law_points.csv``, ``saturation_law_fi
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 from dataclasses import dataclass
@@ -40,8 +41,9 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from base.materials import GrainMaterial
-from base.provenance import ROOT, stop, write_with_provenance
+from base.dimensionless import rumpf_stress
+from base.materials import GrainMaterial, read_material_file
+from base.provenance import ROOT, stop, write_text_with_provenance, write_with_provenance
 from base.run_folder import RunFolderError
 from postprocess.collect import load_summaries, select
 from postprocess.fits import fit_model, friction_law
@@ -51,6 +53,26 @@ POINT = ["saturation", "normal_stress_Pa", "inertia_number"]
 CAMPAIGN = {"cell": "periodic", "packing": "random", "n_particles": 1000,
             "material": "table1_sand"}
 """The runs of the campaign: the wall-free cell, its standard specimen and grains."""
+CAMPAIGN_DT_SAFETY = 0.3
+"""The campaign's time step (x Rayleigh), which the periodic time-step check supports."""
+MIN_POINTS_PER_STRESS = 5
+"""Points a normal stress needs to count in the cross-validation (two such stresses at least)."""
+SCHEMA_VERSION = 2
+"""Version of results/rheology.json (1: the wall cell's power laws per saturation)."""
+
+
+def campaign_runs(runs_dir: Path) -> pd.DataFrame:
+    """The campaign's finished runs, with the bridge coordination Z_b = 2 bridges / N and the
+    Rumpf stress (``base.dimensionless.rumpf_stress``) derived from the recorded bridge count,
+    packing and F_cap where a run was made before its summary recorded them."""
+    runs = select(load_summaries(runs_dir), **CAMPAIGN)
+    runs = runs[np.isclose(runs.dt_safety, CAMPAIGN_DT_SAFETY)].copy()
+    d = GrainMaterial.load(CAMPAIGN["material"]).particle_diameter_m
+    z_b = 2.0 * runs.bridges / runs.n_particles
+    runs["bridge_coordination"] = runs.get("bridge_coordination", z_b).fillna(z_b)
+    sigma_r = rumpf_stress(runs.packing_fraction, runs.bridge_coordination, runs.capillary_force_N, d)
+    runs["rumpf_stress_Pa"] = runs.get("rumpf_stress_Pa", sigma_r).fillna(sigma_r)
+    return runs
 
 
 def campaign_points(runs: pd.DataFrame) -> tuple[pd.DataFrame, float]:
@@ -198,28 +220,65 @@ def fits_table(points: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def law_record(points: pd.DataFrame, form: Form, cv: pd.DataFrame | None) -> dict:
+    """results/rheology.json (schema 2): the law the collapse solver uses, tau = c(S) + mu(I) p
+    with c(S) = k sigma_R(S) (``rumpf_cohesion``), its coefficients with 95 % intervals, the
+    material, the instrument, the domain of validity and how the law was checked."""
+    fit = fit_form(form, points)[None]
+    material = GrainMaterial.load(CAMPAIGN["material"])
+    sigma_r = points.groupby("saturation").rumpf_stress_Pa.mean()
+    k, (k_low, k_high) = fit["k"], fit.interval("k")
+    return {
+        "schema_version": SCHEMA_VERSION, "kind": "cohesive-mu-i",
+        "law": "tau = c(S) + mu(I) p, mu(I) = mu_s + (mu_2 - mu_s) / (1 + I0 / I), "
+               "c(S) = k sigma_R(S), sigma_R = phi Z_b F_cap / (pi d^2)",
+        "coefficients": {name: {"value": value, "ci95": list(fit.interval(name))}
+                         for name, value in zip(fit.names, fit.values)},
+        "at_bound": list(fit.at_bound), "reduced_chi2": fit.reduced_chi2,
+        "cohesion_Pa": [{"saturation": float(S), "rumpf_stress_Pa": float(s_r),
+                         "cohesion_Pa": k * float(s_r), "ci95": [k_low * float(s_r), k_high * float(s_r)]}
+                        for S, s_r in sigma_r.items()],
+        "grain_diameter_m": material.particle_diameter_m,
+        "grain_density_kg_m3": material.particle_density_kg_m3,
+        "material": {"name": CAMPAIGN["material"], **read_material_file(CAMPAIGN["material"])},
+        "instrument": "wall-free periodic cell in simple shear at constant sigma_yy, 1000 grains, "
+                      f"dense random packing, time step {CAMPAIGN_DT_SAFETY} x Rayleigh",
+        "validity": {"inertia_number": [float(points.inertia_number.min()), float(points.inertia_number.max())],
+                     "normal_stress_Pa": [float(points.normal_stress_Pa.min()), float(points.normal_stress_Pa.max())],
+                     "saturation": [float(points.saturation.min()), float(points.saturation.max())]},
+        "checked": ("cross-validated by normal stress: results/saturation_law_cv.csv" if cv is not None
+                    else f"provisional: fewer than two normal stresses with "
+                         f"{MIN_POINTS_PER_STRESS} points or more, not cross-validated"),
+    }
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="postprocess.saturation_law", description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=Path, default=ROOT / "runs", help="folder of the run folders")
     args = p.parse_args(argv)
     try:
-        runs = select(load_summaries(args.runs), **CAMPAIGN)
+        runs = campaign_runs(args.runs)
     except RunFolderError as err:
         stop(f"saturation_law: {err}")
-    runs = runs[runs.dt_safety.isin([0.3]) | (runs.inertia_number >= 0.3)]
-    if runs.normal_stress_Pa.nunique() < 2:
-        stop(f"saturation_law: the periodic runs under {args.runs} hold "
-             f"{runs.normal_stress_Pa.nunique()} normal stress(es); cross-validation by stress "
-             "needs two or more (make sim-rheology)")
+    if runs.empty:
+        stop(f"saturation_law: no run of the campaign under {args.runs} (make sim-rheology)")
     points, factor = campaign_points(runs)
     write_with_provenance(points, RESULTS / "saturation_law_points.csv",
                           {"runs": str(args.runs), "seed_scatter_factor": factor})
     write_with_provenance(fits_table(points), RESULTS / "saturation_law_fits.csv",
                           {"source": "results/saturation_law_points.csv"})
-    cv = pd.concat([cross_validate(form, points) for form in FORMS], ignore_index=True)
-    write_with_provenance(cv, RESULTS / "saturation_law_cv.csv",
-                          {"source": "results/saturation_law_points.csv"})
-    print(ranking(cv).to_string(index=False))
+    cv = None
+    stresses = points.normal_stress_Pa.value_counts()
+    if (stresses >= MIN_POINTS_PER_STRESS).sum() >= 2:
+        cv = pd.concat([cross_validate(form, points) for form in FORMS], ignore_index=True)
+        write_with_provenance(cv, RESULTS / "saturation_law_cv.csv",
+                              {"source": "results/saturation_law_points.csv"})
+        print(ranking(cv).to_string(index=False))
+    record = law_record(points, next(f for f in FORMS if f.name == "rumpf_cohesion"), cv)
+    write_text_with_provenance(json.dumps(record, indent=2) + "\n", RESULTS / "rheology.json",
+                               {"source": "results/saturation_law_points.csv"})
+    print(f"saturation_law: {len(points)} points at {points.normal_stress_Pa.nunique()} normal "
+          f"stress(es) -> results/rheology.json ({record['checked']})")
     return 0
 
 

@@ -4,10 +4,9 @@ Reads the committed ``results/fig13.csv`` (all normal stresses pooled, as the pa
 writes ``results/table3.csv`` (A, B with 95 % intervals, the paper's A, B and our ratios; the
 friction law mu_s, mu_2, I0 per saturation, and with a cohesion c where runs at two or more
 normal stresses allow it; the RMS log residual of each form, the measure of which form collapses
-the data of several normal stresses better), ``results/rheology.json``
-(every saturation's law, provenance in ``results/rheology.provenance.json``) and
-``results/rheology/S<S>.json`` (one law each, the form the collapse solver's ``file:`` preset
-reads).
+the data of several normal stresses better) and ``results/rheology/S<S>.json`` (one law each,
+the form the collapse solver's ``file:`` preset reads, for the comparison with the paper; the
+project's law, from the wall-free cell, is ``results/rheology.json``: postprocess.saturation_law).
 
     /usr/bin/python3 -m postprocess.table3
 """
@@ -22,8 +21,7 @@ from base.materials import GrainMaterial
 from base.paper import PAPER_POWER_LAWS, paper_law_key
 from postprocess.fits import (cohesive_friction_law, fit_cohesive_friction_law, fit_friction_law,
                               fit_power_law, friction_law)
-from base.provenance import (ROOT, read_result, write_if_changed, write_text_with_provenance,
-                             write_with_provenance)
+from base.provenance import ROOT, read_result, write_if_changed, write_with_provenance
 
 RESULTS = ROOT / "results"
 
@@ -84,16 +82,12 @@ def write_rheology(table: pd.DataFrame, results=RESULTS) -> None:
     common = {"grain_diameter_m": m.particle_diameter_m,
               "grain_density_kg_m3": m.particle_density_kg_m3,
               "fitted_to": "results/fig13.csv (wall cell, Table 2 case 2, n_z = 1)"}
-    laws = {}
     for row in table.itertuples():
         law = {"saturation": row.saturation, "A": row.A, "B": row.B,
                "A_ci95": [row.A_ci95_low, row.A_ci95_high],
                "B_ci95": [row.B_ci95_low, row.B_ci95_high], **common}
-        laws[f"{row.saturation:g}"] = law
         write_if_changed(results / "rheology" / f"S{row.saturation:g}.json",
                    json.dumps(law, indent=2) + "\n")
-    write_text_with_provenance(json.dumps({**common, "laws": laws}, indent=2) + "\n",
-                               results / "rheology.json", {"source": "results/fig13.csv"})
 
 
 def main(argv=None) -> None:
