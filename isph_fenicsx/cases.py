@@ -58,12 +58,12 @@ def fig17_config(case: str, cells_per_metre: float, t_max: float = FIG17_T_MAX,
     law was fitted at (a paper preset's or a fitted file's) unless ``saturation`` is given.
 
     The S >= S_crit case uses S = S_crit = 34.14 % (the lowest saturation of the regime the
-    Table 3 coefficients describe). A ``mu-i:`` law, or a file without a saturation, needs
-    ``saturation``.
+    Table 3 coefficients describe). A ``mu-i:`` law, a law of the saturation (results/
+    rheology.json), or a file without a saturation, needs ``saturation``.
     """
     sand = GrainMaterial.load("table1_sand")
-    law = parse_rheology(case, sand.particle_diameter_m,
-                         sand.particle_density_kg_m3).with_regularisation(regularisation)
+    law = parse_rheology(case, sand.particle_diameter_m, sand.particle_density_kg_m3,
+                         saturation).with_regularisation(regularisation)
     if saturation is None:
         saturation = law.saturation
     if saturation is None:

@@ -1,4 +1,4 @@
-"""Granular rheologies of the collapse solver: the paper's Eqs. (24)-(25) and the mu(I) law.
+"""Granular rheologies of the collapse solver: the paper's Eqs. (24)-(25), mu(I), cohesive mu(I).
 
 A rheology maps the local strain-rate invariant |gamma_dot| = sqrt(2 D:D) and the local pressure p
 to an apparent viscosity mu (Pa s). The inertia number is Eq. (24)'s
@@ -12,18 +12,26 @@ Presets (``parse_rheology``):
 * ``paper-dry``        mu = 0.49 I^-0.936                              (Eq. 24)
 * ``paper-S10``, ``paper-S20``, ``paper-S30``, ``paper-saturated``
                        mu = A I^-B with A, B of Table 3                 (Eq. 25)
-* ``file:<path>``      a fitted law mu = A I^-B from a JSON file with keys A, B,
-                       grain_diameter_m, grain_density_kg_m3 (written by postprocess/)
+* ``file:<path>``      a fitted law: the project's ``results/rheology.json`` (schema 2, kind
+                       ``cohesive-mu-i``: mu(I) and the cohesion c(S) per saturation, taken at the
+                       run's saturation, linearly between the fitted ones, refused outside them),
+                       or a power law mu = A I^-B with keys A, B, grain_diameter_m,
+                       grain_density_kg_m3 (``results/rheology/S*.json``, the wall cell's)
 * ``mu-i:<mu_s>,<mu_2>,<I0>``  the friction law mu(I) = mu_s + (mu_2 - mu_s) / (I0 / I + 1)
                        with viscosity mu(I) p / |gamma_dot| (Jop, Forterre & Pouliquen 2006,
                        Nature 441:727; Lagree, Staron & Popinet 2011, J. Fluid Mech. 686:378).
+* ``cohesive-mu-i:<mu_s>,<mu_2>,<I0>,<c>``  tau = c + mu(I) p (c in Pa), viscosity
+                       (c + mu(I) p) / |gamma_dot| (the cohesive law of Abramian, Staron &
+                       Lagree 2020, J. Rheol. 64; the wall-free cell's law, results/rheology.json).
 
 The paper's laws were fitted with p in Pa on the Table 1 sand (d = 1 mm, rho_p = 2660 kg/m3);
 the preset laws carry those values unless the caller gives others (the dry check of Fig. 15 does).
 
 Regularisation (static zones and vanishing pressure), applied identically to every law:
 
-* |gamma_dot| is replaced by sqrt(|gamma_dot|^2 + gamma_dot_min^2): I never vanishes;
+* |gamma_dot| is replaced by sqrt(|gamma_dot|^2 + gamma_dot_min^2): I never vanishes, and the
+  yield stress c + mu_s p of a cohesive or frictional law is reached smoothly (below
+  gamma_dot_min the material is a fluid of viscosity (c + mu p) / gamma_dot_min, capped);
 * p is replaced by max(p, p_min): I stays finite at the free surface and in tension;
 * the viscosity is clipped to [0, mu_max]: a static zone is a very viscous, slowly creeping fluid;
 * optionally (``inertia_min`` > 0) I is floored at inertia_min: the law is not extrapolated below
@@ -44,6 +52,12 @@ from pathlib import Path
 import numpy as np
 
 from base.paper import PAPER_POWER_LAWS, PAPER_SATURATIONS
+from base.saturation import regime
+
+KINDS = ("power", "mu-i", "cohesive-mu-i")
+"""mu = A I^-B; the friction law mu(I) p / |gamma_dot|; the same with a cohesion c added to the
+shear stress."""
+
 
 class RheologyError(ValueError):
     """A rheology specification that cannot be used."""
@@ -85,7 +99,7 @@ class Rheology:
     """The saturation the law was fitted at (a paper preset's, or a fitted file's), if known."""
 
     def __post_init__(self):
-        if self.kind not in ("power", "mu-i"):
+        if self.kind not in KINDS:
             raise RheologyError(f"rheology {self.name}: unknown kind {self.kind!r}")
         for key in ("grain_diameter_m", "grain_density_kg_m3"):
             value = getattr(self, key)
@@ -96,10 +110,13 @@ class Rheology:
             if not (a > 0 and b >= 0):
                 raise RheologyError(f"rheology {self.name}: need A > 0 and B >= 0, got A={a}, B={b}")
         else:
-            mu_s, mu_2, i0 = self.coefficients
+            mu_s, mu_2, i0 = self.coefficients[:3]
             if not (0 <= mu_s <= mu_2 and i0 > 0):
                 raise RheologyError(f"rheology {self.name}: need 0 <= mu_s <= mu_2 and I0 > 0, "
                                     f"got {mu_s}, {mu_2}, {i0}")
+            if self.kind == "cohesive-mu-i" and not self.coefficients[3] >= 0:
+                raise RheologyError(f"rheology {self.name}: need a cohesion c >= 0 (Pa), got "
+                                    f"{self.coefficients[3]}")
 
     def with_grains(self, diameter_m: float, density_kg_m3: float) -> "Rheology":
         return replace(self, grain_diameter_m=diameter_m, grain_density_kg_m3=density_kg_m3)
@@ -123,10 +140,11 @@ class Rheology:
             a, b = self.coefficients
             mu = a * inertia ** (-b)
         else:
-            mu_s, mu_2, i0 = self.coefficients
+            mu_s, mu_2, i0 = self.coefficients[:3]
+            cohesion = self.coefficients[3] if self.kind == "cohesive-mu-i" else 0.0
             friction = mu_s + (mu_2 - mu_s) / (i0 / inertia + 1.0)
             gd = np.sqrt(np.asarray(gamma_dot, dtype=float) ** 2 + reg.gamma_dot_min ** 2)
-            mu = friction * np.maximum(np.asarray(pressure, dtype=float), reg.p_min) / gd
+            mu = (cohesion + friction * np.maximum(np.asarray(pressure, dtype=float), reg.p_min)) / gd
         return np.minimum(mu, reg.mu_max)
 
     def describe(self) -> dict:
@@ -136,13 +154,15 @@ class Rheology:
                 "regularisation": vars(self.regularisation).copy()}
 
 
-def _read_fit_file(path: Path) -> Rheology:
+def _read_fit_file(path: Path, saturation: float | None) -> Rheology:
     if not path.is_file():
         raise RheologyError(f"rheology file {str(path)!r} does not exist")
     try:
         data = json.loads(path.read_text())
     except json.JSONDecodeError as err:
         raise RheologyError(f"rheology file {path} is not valid JSON: {err}") from err
+    if data.get("kind") == "cohesive-mu-i":
+        return _cohesive_law(path, data, saturation)
     missing = [k for k in ("A", "B", "grain_diameter_m", "grain_density_kg_m3") if k not in data]
     if missing:
         raise RheologyError(f"rheology file {path}: missing keys {', '.join(missing)}")
@@ -152,20 +172,46 @@ def _read_fit_file(path: Path) -> Rheology:
                     saturation=float(data["saturation"]) if "saturation" in data else None)
 
 
-def _parse_mu_i(spec: str, grain_diameter_m: float, grain_density_kg_m3: float) -> Rheology:
-    fields = spec[len("mu-i:"):].split(",")
+def _cohesive_law(path: Path, data: dict, saturation: float | None) -> Rheology:
+    """The law of a schema-2 rheology file at ``saturation``: its mu(I), and the cohesion
+    interpolated linearly between the saturations of the same regime (dry, pendular, saturated)
+    it was fitted at; refused outside them."""
+    if saturation is None:
+        raise RheologyError(f"rheology file {path} holds a law of the saturation: give the "
+                            "saturation (--saturation)")
+    wanted = regime(saturation)
+    table = sorted((row["saturation"], row["cohesion_Pa"]) for row in data["cohesion_Pa"]
+                   if regime(row["saturation"]) == wanted)
+    fitted = [s for s, _ in table]
+    if not fitted or not fitted[0] <= saturation <= fitted[-1]:
+        raise RheologyError(f"saturation {saturation:g} ({wanted}) is outside the saturations "
+                            f"{path} was fitted at in that regime ({', '.join(map('{:g}'.format, fitted)) or 'none'})")
+    cohesion = float(np.interp(saturation, fitted, [c for _, c in table]))
+    coefficients = data["coefficients"]
+    return Rheology(name=f"file:{path}@S={saturation:g}", kind="cohesive-mu-i",
+                    coefficients=(*(float(coefficients[k]["value"]) for k in ("mu_s", "mu_2", "I0")),
+                                  cohesion),
+                    grain_diameter_m=float(data["grain_diameter_m"]),
+                    grain_density_kg_m3=float(data["grain_density_kg_m3"]), saturation=saturation)
+
+
+def _parse_friction_law(spec: str, grain_diameter_m: float, grain_density_kg_m3: float) -> Rheology:
+    """``mu-i:<mu_s>,<mu_2>,<I0>`` or ``cohesive-mu-i:<mu_s>,<mu_2>,<I0>,<c>``."""
+    kind, _, numbers = spec.partition(":")
+    expected = {"mu-i": "<mu_s>,<mu_2>,<I0> with three numbers",
+                "cohesive-mu-i": "<mu_s>,<mu_2>,<I0>,<c> with four numbers"}[kind]
     try:
-        values = tuple(float(f) for f in fields)
+        values = tuple(float(f) for f in numbers.split(","))
     except ValueError:
         values = ()
-    if len(values) != 3:
-        raise RheologyError(f"rheology {spec!r}: expected mu-i:<mu_s>,<mu_2>,<I0> with three numbers")
-    return Rheology(name=spec, kind="mu-i", coefficients=values, grain_diameter_m=grain_diameter_m,
+    if len(values) != (3 if kind == "mu-i" else 4):
+        raise RheologyError(f"rheology {spec!r}: expected {kind}:{expected}")
+    return Rheology(name=spec, kind=kind, coefficients=values, grain_diameter_m=grain_diameter_m,
                     grain_density_kg_m3=grain_density_kg_m3)
 
 
 def parse_rheology(spec: str, grain_diameter_m: float = 1.0e-3,
-                   grain_density_kg_m3: float = 2660.0) -> Rheology:
+                   grain_density_kg_m3: float = 2660.0, saturation: float | None = None) -> Rheology:
     """Rheology from a preset name, ``file:<path>`` or ``mu-i:<mu_s>,<mu_2>,<I0>``.
 
     ``grain_diameter_m`` and ``grain_density_kg_m3`` define I for the presets and mu-i (defaults:
@@ -176,10 +222,11 @@ def parse_rheology(spec: str, grain_diameter_m: float = 1.0e-3,
                         grain_diameter_m=grain_diameter_m, grain_density_kg_m3=grain_density_kg_m3,
                         saturation=PAPER_SATURATIONS[spec])
     if spec.startswith("file:"):
-        return _read_fit_file(Path(spec[len("file:"):]))
-    if spec.startswith("mu-i:"):
-        return _parse_mu_i(spec, grain_diameter_m, grain_density_kg_m3)
-    known = ", ".join(list(PAPER_POWER_LAWS) + ["file:<path>", "mu-i:<mu_s>,<mu_2>,<I0>"])
+        return _read_fit_file(Path(spec[len("file:"):]), saturation)
+    if spec.startswith(("mu-i:", "cohesive-mu-i:")):
+        return _parse_friction_law(spec, grain_diameter_m, grain_density_kg_m3)
+    known = ", ".join(list(PAPER_POWER_LAWS) + ["file:<path>", "mu-i:<mu_s>,<mu_2>,<I0>",
+                                                "cohesive-mu-i:<mu_s>,<mu_2>,<I0>,<c>"])
     raise RheologyError(f"unknown rheology {spec!r}; known: {known}")
 
 

@@ -84,3 +84,32 @@ def test_cli_rejects_bad_input_with_status_2(args, message):
                           text=True, cwd=REPO, env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"})
     assert proc.returncode == 2
     assert message in proc.stderr.strip().splitlines()[-1]
+
+
+def test_cohesive_law_adds_its_cohesion_to_the_shear_stress():
+    """tau = mu_eff |gamma_dot| = c + mu(I) p away from the regularisation bounds."""
+    friction = parse_rheology("mu-i:0.36,0.9,0.75", 1e-3, 2660.0).with_regularisation(TINY)
+    cohesive = parse_rheology("cohesive-mu-i:0.36,0.9,0.75,280", 1e-3, 2660.0).with_regularisation(TINY)
+    gamma_dot, p = np.array([0.5, 5.0, 50.0]), np.array([200.0, 1000.0, 3000.0])
+    tau = cohesive.viscosity(gamma_dot, p) * gamma_dot
+    np.testing.assert_allclose(tau - friction.viscosity(gamma_dot, p) * gamma_dot, 280.0, rtol=1e-9)
+
+
+def test_law_of_the_saturation_from_the_project_file(tmp_path):
+    """results/rheology.json (schema 2): the cohesion at S, linear between the pendular S it was
+    fitted at; none dry; refused outside the fitted pendular range or without a saturation."""
+    path = tmp_path / "rheology.json"
+    path.write_text(json.dumps({
+        "schema_version": 2, "kind": "cohesive-mu-i", "grain_diameter_m": 1e-3,
+        "grain_density_kg_m3": 2660.0,
+        "coefficients": {k: {"value": v} for k, v in (("mu_s", 0.36), ("mu_2", 0.9), ("I0", 0.75))},
+        "cohesion_Pa": [{"saturation": 0.0, "cohesion_Pa": 0.0},
+                        {"saturation": 0.1, "cohesion_Pa": 280.0},
+                        {"saturation": 0.3, "cohesion_Pa": 260.0},
+                        {"saturation": 0.5, "cohesion_Pa": 0.0}]}))
+    law = parse_rheology(f"file:{path}", saturation=0.2)
+    assert law.kind == "cohesive-mu-i" and law.coefficients[3] == pytest.approx(270.0)
+    assert parse_rheology(f"file:{path}", saturation=0.0).coefficients[3] == 0.0
+    for bad, why in ((0.05, "outside the saturations"), (None, "give the saturation")):
+        with pytest.raises(RheologyError, match=why):
+            parse_rheology(f"file:{path}", saturation=bad)
