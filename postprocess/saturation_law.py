@@ -42,7 +42,9 @@ import numpy as np
 import pandas as pd
 
 from base.dimensionless import rumpf_stress
+from base.figures import save_figure
 from base.materials import GrainMaterial, read_material_file
+from base.paper import PAPER_NORMAL_STRESS_PA
 from base.provenance import ROOT, stop, write_text_with_provenance, write_with_provenance
 from base.run_folder import RunFolderError
 from postprocess.collect import load_summaries, select
@@ -252,6 +254,48 @@ def law_record(points: pd.DataFrame, form: Form, cv: pd.DataFrame | None) -> dic
     }
 
 
+def plot(points: pd.DataFrame, record: dict) -> None:
+    """figures/saturation_law.png: tau/sigma against I per S and sigma with the law; every point
+    collapsed on mu(I) once the cohesion is taken off, (tau - c) / sigma; the cohesion c(S)."""
+    import matplotlib.pyplot as plt
+    from matplotlib import colormaps
+    coefficients = {k: v["value"] for k, v in record["coefficients"].items()}
+    mu = (coefficients["mu_s"], coefficients["mu_2"], coefficients["I0"])
+    k = coefficients["k"]
+    fig, (raw, collapsed, cohesion) = plt.subplots(1, 3, figsize=(15, 4.5), constrained_layout=True)
+    colour = colormaps["viridis"]
+    saturations = sorted(points.saturation.unique())
+    markers = dict(zip(sorted(points.normal_stress_Pa.unique()), "osD^v"))
+    curve = np.logspace(np.log10(points.inertia_number.min()), np.log10(points.inertia_number.max()))
+    for j, S in enumerate(saturations):
+        c = colour(j / max(1, len(saturations) - 1))
+        for sigma, group in points[points.saturation == S].groupby("normal_stress_Pa"):
+            style = dict(color=c, marker=markers[sigma], ls="", ms=5)
+            raw.errorbar(group.inertia_number, group.friction_coefficient, group.error, **style)
+            collapsed.errorbar(group.inertia_number, group.friction_coefficient
+                               - k * group.rumpf_stress_Pa / group.normal_stress_Pa, group.error, **style)
+        sigma_r = float(points[points.saturation == S].rumpf_stress_Pa.mean())
+        raw.plot(curve, friction_law(curve, *mu) + k * sigma_r / PAPER_NORMAL_STRESS_PA, color=c,
+                 lw=0.8, label=f"S = {100 * S:g} %")
+    collapsed.plot(curve, friction_law(curve, *mu), "k-", label="mu(I) of the law")
+    rows = pd.DataFrame(record["cohesion_Pa"])
+    cohesion.errorbar(100 * rows.saturation, rows.cohesion_Pa,
+                      [rows.cohesion_Pa - rows.ci95.str[0], rows.ci95.str[1] - rows.cohesion_Pa],
+                      marker="o", ls="-", color="k", capsize=3, label="c = k sigma_R (95 %)")
+    for axis in (raw, collapsed):
+        axis.set(xscale="log", xlabel="inertia number I")
+    raw.set(ylabel="tau / sigma", title=f"measured; lines: the law at {PAPER_NORMAL_STRESS_PA / 1e3:g} kPa")
+    collapsed.set(ylabel="(tau - c) / sigma", title="cohesion taken off: one mu(I)")
+    provisional = "" if record["checked"].startswith("cross") else " (provisional: not cross-validated)"
+    cohesion.set(xlabel="saturation S (%)", ylabel="cohesion c (Pa)",
+                 title=f"c(S) = k sigma_R{provisional}")
+    raw.legend(fontsize=7)
+    collapsed.legend([plt.Line2D([], [], color="grey", marker=m, ls="") for m in markers.values()],
+                     [f"{s / 1e3:g} kPa" for s in markers], fontsize=7)
+    cohesion.legend(fontsize=7)
+    save_figure(fig, ROOT / "figures" / "saturation_law")
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="postprocess.saturation_law", description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=Path, default=ROOT / "runs", help="folder of the run folders")
@@ -277,6 +321,7 @@ def main(argv=None) -> int:
     record = law_record(points, next(f for f in FORMS if f.name == "rumpf_cohesion"), cv)
     write_text_with_provenance(json.dumps(record, indent=2) + "\n", RESULTS / "rheology.json",
                                {"source": "results/saturation_law_points.csv"})
+    plot(points, record)
     print(f"saturation_law: {len(points)} points at {points.normal_stress_Pa.nunique()} normal "
           f"stress(es) -> results/rheology.json ({record['checked']})")
     return 0
