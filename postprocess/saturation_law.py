@@ -55,8 +55,14 @@ POINT = ["saturation", "normal_stress_Pa", "inertia_number"]
 CAMPAIGN = {"cell": "periodic", "packing": "random", "n_particles": 1000,
             "material": "table1_sand"}
 """The runs of the campaign: the wall-free cell, its standard specimen and grains."""
-CAMPAIGN_DT_SAFETY = 0.3
-"""The campaign's time step (x Rayleigh), which the periodic time-step check supports."""
+HIGH_INERTIA, HIGH_INERTIA_DT_SAFETY, DT_SAFETY = 0.3, 0.2, 0.3
+"""The campaign's time step (x Rayleigh): 0.3, and 0.2 at I >= 0.3, where the periodic time-step
+check found the coordination 6 % lower at 0.3 than at 0.1 (tau/sigma within its errors)."""
+
+
+def campaign_dt_safety(inertia):
+    """The time step (x Rayleigh) of the campaign's runs at inertia number ``inertia``."""
+    return np.where(np.asarray(inertia) >= HIGH_INERTIA, HIGH_INERTIA_DT_SAFETY, DT_SAFETY)
 MIN_POINTS_PER_STRESS = 5
 """Points a normal stress needs to count in the cross-validation (two such stresses at least)."""
 SCHEMA_VERSION = 2
@@ -68,7 +74,7 @@ def campaign_runs(runs_dir: Path) -> pd.DataFrame:
     Rumpf stress (``base.dimensionless.rumpf_stress``) derived from the recorded bridge count,
     packing and F_cap where a run was made before its summary recorded them."""
     runs = select(load_summaries(runs_dir), **CAMPAIGN)
-    runs = runs[np.isclose(runs.dt_safety, CAMPAIGN_DT_SAFETY)].copy()
+    runs = runs[np.isclose(runs.dt_safety, campaign_dt_safety(runs.inertia_number))].copy()
     d = GrainMaterial.load(CAMPAIGN["material"]).particle_diameter_m
     z_b = 2.0 * runs.bridges / runs.n_particles
     runs["bridge_coordination"] = runs.get("bridge_coordination", z_b).fillna(z_b)
@@ -244,7 +250,8 @@ def law_record(points: pd.DataFrame, form: Form, cv: pd.DataFrame | None) -> dic
         "grain_density_kg_m3": material.particle_density_kg_m3,
         "material": {"name": CAMPAIGN["material"], **read_material_file(CAMPAIGN["material"])},
         "instrument": "wall-free periodic cell in simple shear at constant sigma_yy, 1000 grains, "
-                      f"dense random packing, time step {CAMPAIGN_DT_SAFETY} x Rayleigh",
+                      f"dense random packing, time step {DT_SAFETY} x Rayleigh "
+                      f"({HIGH_INERTIA_DT_SAFETY} x at I >= {HIGH_INERTIA:g})",
         "validity": {"inertia_number": [float(points.inertia_number.min()), float(points.inertia_number.max())],
                      "normal_stress_Pa": [float(points.normal_stress_Pa.min()), float(points.normal_stress_Pa.max())],
                      "saturation": [float(points.saturation.min()), float(points.saturation.max())]},
