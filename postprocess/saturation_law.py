@@ -261,6 +261,45 @@ def law_record(points: pd.DataFrame, form: Form, cv: pd.DataFrame | None) -> dic
     }
 
 
+def closure_check(runs_dir: Path, record: dict, points: pd.DataFrame) -> pd.DataFrame:
+    """The law on materials it was not fitted to (``yade_scripts/tables/closure_check.table``):
+    each such run's tau/sigma beside the law's prediction with its own measured sigma_R, and with
+    the closure's sigma_R, the fitted material's at the same S, I and sigma scaled by the ratio
+    of the bridge forces F_cap (Eqs 2-10), as a new material would get it without a run."""
+    summaries = load_summaries(runs_dir)
+    other = select(summaries, cell="periodic", packing="random", n_particles=1000)
+    other = other[(other.material != CAMPAIGN["material"]) & (other.saturation > 0)]
+    other = other[np.isclose(other.dt_safety, campaign_dt_safety(other.inertia_number))]
+    if other.empty:
+        return pd.DataFrame()
+    c = {k: v["value"] for k, v in record["coefficients"].items()}
+    rows = []
+    for run in other.itertuples():
+        here = points[np.isclose(points.saturation, run.saturation)
+                      & np.isclose(points.normal_stress_Pa, run.normal_stress_Pa)
+                      & np.isclose(points.inertia_number, run.inertia_number)]
+        sigma_r = float(run.rumpf_stress_Pa)
+        closure = (float(here.rumpf_stress_Pa.iloc[0]) * run.capillary_force_N
+                   / float(here.capillary_force_N.iloc[0])) if len(here) else math.nan
+        mu = friction_law(run.inertia_number, c["mu_s"], c["mu_2"], c["I0"])
+        rows.append({"run_id": run.run_id, "material": run.material, "saturation": run.saturation,
+                     "normal_stress_Pa": run.normal_stress_Pa, "inertia_number": run.inertia_number,
+                     "friction_coefficient": run.friction_coefficient,
+                     "friction_coefficient_stderr": run.friction_coefficient_stderr,
+                     "capillary_force_N": run.capillary_force_N, "rumpf_stress_Pa": sigma_r,
+                     "closure_rumpf_stress_Pa": closure,
+                     "law_with_measured_sigma_R": mu + c["k"] * sigma_r / run.normal_stress_Pa,
+                     "law_with_closure_sigma_R": mu + c["k"] * closure / run.normal_stress_Pa,
+                     "fitted_material_friction_coefficient": float(here.friction_coefficient.iloc[0])
+                     if len(here) else math.nan})
+    out = pd.DataFrame(rows)
+    out["cohesion_ratio_to_fitted_material"] = (
+        (out.friction_coefficient - friction_law(out.inertia_number, c["mu_s"], c["mu_2"], c["I0"]))
+        / (out.fitted_material_friction_coefficient
+           - friction_law(out.inertia_number, c["mu_s"], c["mu_2"], c["I0"])))
+    return out
+
+
 def plot(points: pd.DataFrame, record: dict) -> None:
     """figures/saturation_law.png: tau/sigma against I per S and sigma with the law; every point
     collapsed on mu(I) once the cohesion is taken off, (tau - c) / sigma; the cohesion c(S)."""
@@ -329,6 +368,10 @@ def main(argv=None) -> int:
     write_text_with_provenance(json.dumps(record, indent=2) + "\n", RESULTS / "rheology.json",
                                {"source": "results/saturation_law_points.csv"})
     plot(points, record)
+    closure = closure_check(args.runs, record, points)
+    if not closure.empty:
+        write_with_provenance(closure, RESULTS / "closure_check.csv",
+                              {"runs": str(args.runs), "law": "results/rheology.json"})
     print(f"saturation_law: {len(points)} points at {points.normal_stress_Pa.nunique()} normal "
           f"stress(es) -> results/rheology.json ({record['checked']})")
     return 0
