@@ -9,16 +9,15 @@ export OMP_NUM_THREADS ?= 1
 PYTEST_ARGS ?= -m "not slow"
 
 DEBIAN_PACKAGES = yade python3-dolfinx python3-numpy python3-scipy python3-pandas \
-                  python3-matplotlib python3-pytest
+                  python3-matplotlib python3-pytest python3-distributed
 
 JOBS ?= 2
-SHEAR_CELL = yade_scripts/shear_cell.py
 
 .PHONY: help deps test test-all demo fig6 bench-contact batch quick-cell fig10 sim-fig10 \
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
         sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
-        sim-true3d seed-scatter long-strain check-runs report sim-rheology
+        sim-true3d seed-scatter long-strain check-runs report sim-rheology rheology
 
 ## help: list the targets
 help:
@@ -61,36 +60,16 @@ demo: deps
 	@echo "demo outputs: runs/demo/figures/fig6.png, runs/demo/results/fig6.csv, runs/demo/two_grain.csv," \
 	  "runs/demo/quick_cell/ (summary.json, timeseries.csv, profiles.csv), runs/collapse/"
 
-## batch: run the rows of a yade-batch table, TABLE=... [LINES=5-8] [JOBS=2]; rows done are
-##        skipped, interrupted rows resume; logs in runs/logs/<table>.<description>.log; fails
-##        (exit status non-zero) naming each row that failed, its exit status and log
+## batch: run the rows of a yade-batch table as Dask tasks, TABLE=... [LINES=5-8] [JOBS=2]
+##        [SCHEDULER=tcp://host:8786 | SCHEDULER_FILE=sched.json]: JOBS single-threaded workers
+##        on this machine, or the workers of a running Dask scheduler; rows done are skipped,
+##        interrupted rows resume; logs in runs/logs/<table>.<run id>.log; fails (exit status
+##        non-zero) naming each row that failed, its exit status and log (yade_scripts/campaign.py)
 batch: deps
 	@test -n "$(TABLE)" || { echo "make batch: give TABLE=yade_scripts/tables/<name>.table" >&2; exit 2; }
 	$(PYTHON) -m yade_scripts.shear_cell --check-table $(TABLE)
-	mkdir -p runs/logs
-# yade-batch exits 0 whatever its jobs do. It prints "#<job> (<description>): YADE_BATCH=
-# <table>:<line> ..." in its job summary, "#<job> (<description>) FAILED  (exit status <wait
-# status>), duration ..., log <file>" when a job ends badly and "All jobs finished" at its end.
-	@out=$$(mktemp); \
-	{ PYTHONUNBUFFERED=1 yade-batch -j $(JOBS) --job-threads 1 $(if $(LINES),-l $(LINES)) \
-	    --log runs/logs/$(basename $(notdir $(TABLE))).@.log $(TABLE) $(SHEAR_CELL) 2>&1; \
-	  echo "yade-batch exit status $$?"; } | tee $$out; \
-	awk -v table="$(TABLE)" ' \
-	  /^   #[0-9]+ [(].*YADE_BATCH=/ { n = substr($$1, 2); d = $$2; gsub(/^[(]|[)]:$$/, "", d); \
-	    desc[n] = d; l = $$0; sub(/.*YADE_BATCH=[^ ]*:/, "", l); sub(/ .*/, "", l); line[n] = l; jobs++ } \
-	  /^#[0-9]+ [(]/ && $$3 == "FAILED" { n = substr($$1, 2); st = $$0; sub(/.*exit status /, "", st); \
-	    sub(/[)].*/, "", st); lg = $$0; sub(/.*, log /, "", lg); sub(/, plot .*/, "", lg); \
-	    why = (st % 256 ? "killed by signal " st % 128 : "exit status " int(st / 256)); \
-	    failed[++nf] = "  line " line[n] " (" desc[n] "): " why ", log " lg } \
-	  /^All jobs finished/ { finished = 1 } \
-	  /^yade-batch exit status / { status = $$4 } \
-	  END { if (status != 0 || !finished) { \
-	          print "make batch: yade-batch stopped before its end (exit status " status ")"; exit 1 } \
-	        if (!jobs) { print "make batch: no row of " table " selected"; exit 1 } \
-	        if (nf) { print "make batch: " nf " of " jobs " rows of " table " failed:"; \
-	          for (i = 1; i <= nf; i++) print failed[i]; exit 1 } \
-	        print "make batch: all " jobs " rows of " table " ran (or were done)" }' $$out >&2; \
-	status=$$?; rm -f $$out; exit $$status
+	$(PYTHON) -m yade_scripts.campaign $(TABLE) $(if $(LINES),--lines $(LINES)) \
+	  $(if $(SCHEDULER),--scheduler $(SCHEDULER),$(if $(SCHEDULER_FILE),--scheduler-file $(SCHEDULER_FILE),--workers $(JOBS)))
 
 ## quick-cell: a quick shear cell (Table 2 case 1, dry, strain 3) end to end, about 10 s
 quick-cell:
@@ -129,6 +108,11 @@ report:
 ##        saturation_law.table, about 12 h of one job); rows done are skipped
 sim-rheology:
 	$(MAKE) batch TABLE=yade_scripts/tables/saturation_law.table
+
+## rheology: the saturation-based law of the wall-free cell from the committed runs (fits of five
+##        forms, cross-validation by normal stress, results/rheology.json, figures/saturation_law.png)
+rheology:
+	$(PYTHON) -m postprocess.saturation_law
 
 ## campaign-status: rows done, started and to do per batch table, and the wall time spent
 campaign-status:

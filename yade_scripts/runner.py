@@ -15,6 +15,7 @@ import capillary_law.yade_env  # noqa: F401  (before yade: its path, quiet impor
 
 import json
 import math
+import os
 import time
 from pathlib import Path
 
@@ -117,7 +118,9 @@ def _run_locked(params: RunParams, run_dir: Path, quiet: bool) -> dict:
             break
         O.tags["wall_time_s"] = str(earlier_wall + elapsed)
         cell.save_window_state()
-        O.save(str(checkpoint))
+        partial = checkpoint.with_name("partial." + checkpoint.name)  # same extension: same format
+        O.save(str(partial))
+        os.replace(partial, checkpoint)  # a process killed while saving leaves the last checkpoint
         if params.max_wall_time_s and elapsed >= params.max_wall_time_s:
             if not quiet:
                 print(f"{run_dir}: wall-time limit reached, checkpoint saved; run again to resume")
