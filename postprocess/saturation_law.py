@@ -228,6 +228,15 @@ def fits_table(points: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def validity(points: pd.DataFrame) -> dict:
+    """The ranges of I, sigma and S the law rests on: the points at normal stresses with
+    ``MIN_POINTS_PER_STRESS`` points or more (a stress with fewer is not a measured range)."""
+    counts = points.normal_stress_Pa.value_counts()
+    kept = points[points.normal_stress_Pa.isin(counts[counts >= MIN_POINTS_PER_STRESS].index)]
+    return {name: [float(kept[name].min()), float(kept[name].max())]
+            for name in ("inertia_number", "normal_stress_Pa", "saturation")}
+
+
 def law_record(points: pd.DataFrame, form: Form, cv: pd.DataFrame | None) -> dict:
     """results/rheology.json (schema 2): the law the collapse solver uses, tau = c(S) + mu(I) p
     with c(S) = k sigma_R(S) (``rumpf_cohesion``), its coefficients with 95 % intervals, the
@@ -252,9 +261,7 @@ def law_record(points: pd.DataFrame, form: Form, cv: pd.DataFrame | None) -> dic
         "instrument": "wall-free periodic cell in simple shear at constant sigma_yy, 1000 grains, "
                       f"dense random packing, time step {DT_SAFETY} x Rayleigh "
                       f"({HIGH_INERTIA_DT_SAFETY} x at I >= {HIGH_INERTIA:g})",
-        "validity": {"inertia_number": [float(points.inertia_number.min()), float(points.inertia_number.max())],
-                     "normal_stress_Pa": [float(points.normal_stress_Pa.min()), float(points.normal_stress_Pa.max())],
-                     "saturation": [float(points.saturation.min()), float(points.saturation.max())]},
+        "validity": validity(points),
         "checked": ("cross-validated by normal stress: results/saturation_law_cv.csv" if cv is not None
                     else f"provisional: fewer than two normal stresses with "
                          f"{MIN_POINTS_PER_STRESS} points or more, not cross-validated"),
