@@ -56,5 +56,7 @@ def test_table3_recovers_the_laws_and_the_solver_reads_them(tmp_path):
     law = parse_rheology(f"file:{tmp_path / 'rheology' / 'S0.1.json'}")
     assert law.coefficients[1] == pytest.approx(table.set_index("saturation").loc[0.1, "B"])
     assert law.grain_diameter_m == pytest.approx(1e-3)
-    combined = json.loads((tmp_path / "rheology.json").read_text())
-    assert set(combined["laws"]) == {"0", "0.1", "0.5"}
+    assert law.saturation == pytest.approx(0.1)  # read from the file, not asked again
+    assert sorted(p.name for p in (tmp_path / "rheology").glob("S*.json")) == \
+        ["S0.1.json", "S0.5.json", "S0.json"]
+    assert not (tmp_path / "rheology.json").exists()  # the project's law is the wall-free cell's
