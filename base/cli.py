@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import re
 import sys
 
@@ -27,3 +28,26 @@ class OneLineParser(argparse.ArgumentParser):
     def error(self, message):
         self.say(message)
         raise SystemExit(2)
+
+
+class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter,
+                            argparse.RawDescriptionHelpFormatter):
+    """Each option's default after its help line, except where there is none to show (a required
+    option, a flag, an empty default); the description printed as written."""
+
+    def _get_help_string(self, action):
+        if (action.required or action.default is None or action.default is False
+                or action.default == "" or action.default is argparse.SUPPRESS):
+            return action.help
+        return super()._get_help_string(action)
+
+
+def finite_number(text: str) -> float:
+    """An argparse type: a finite number (its range is checked by whoever uses it)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+    return value

@@ -8,10 +8,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 
-from base.cli import OneLineParser
+from base.cli import DefaultsHelpFormatter, OneLineParser, finite_number
 from base.saturation import S_CRIT
 
 from .water_forces import WaterForces
@@ -30,29 +29,8 @@ ROWS = [  # key, label, unit, scale to the unit shown
 ]
 
 
-
-
 class _Parser(OneLineParser):
     label = "capillary_law"
-
-
-class _Help(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
-    """Defaults shown after each help line (not for a required option or a flag)."""
-
-    def _get_help_string(self, action):
-        if action.required or action.default is None or action.default is False:
-            return action.help
-        return super()._get_help_string(action)
-
-
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
-    return value
 
 
 def _ranged(low: float, high: float | None = None, low_open: bool = False,
@@ -63,7 +41,7 @@ def _ranged(low: float, high: float | None = None, low_open: bool = False,
     rule += f" {unit}" if unit else ""
 
     def parse(text: str) -> float:
-        value = _number(text)
+        value = finite_number(text)
         if (value < low or (low_open and value == low)
                 or (high is not None and (value > high or (high_open and value == high)))):
             raise argparse.ArgumentTypeError(f"{text} must be {rule}")
@@ -72,7 +50,7 @@ def _ranged(low: float, high: float | None = None, low_open: bool = False,
 
 
 def parse_args(argv):
-    p = _Parser(prog="python3 -m capillary_law", formatter_class=_Help,
+    p = _Parser(prog="python3 -m capillary_law", formatter_class=DefaultsHelpFormatter,
                 description=__doc__.splitlines()[0] + "\nSI units in --json; a bad value "
                 "stops with one line naming it and exit status 2.")
     p.add_argument("--saturation", type=_ranged(0.0, 1.0), required=True, metavar="S",

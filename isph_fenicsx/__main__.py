@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
 import os
 import shutil
 import sys
@@ -36,7 +35,7 @@ from pathlib import Path
 
 from mpi4py import MPI
 
-from base.cli import OneLineParser
+from base.cli import DefaultsHelpFormatter, OneLineParser, finite_number
 from base.materials import MaterialError
 
 from . import campaign, cases, plotting
@@ -73,35 +72,8 @@ class _Parser(OneLineParser):
         _say_error(message)
 
 
-
-
-class _Help(argparse.ArgumentDefaultsHelpFormatter):
-    """Defaults after each help line, except where there is none to show (the help says it)."""
-
-    def _get_help_string(self, action):
-        if (action.required or action.default is None or action.default is False
-                or action.default == "" or action.default is argparse.SUPPRESS):
-            return action.help
-        return super()._get_help_string(action)
-
-
-class _RawHelp(_Help, argparse.RawDescriptionHelpFormatter):
-    """The same, with the description printed as written (the module docstring)."""
-
-
-def _number(text: str) -> float:
-    """A finite number (its range is checked by the configuration, before any mesh)."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
-    return value
-
-
 def _positive(text: str) -> float:
-    value = _number(text)
+    value = finite_number(text)
     if not value > 0:
         raise argparse.ArgumentTypeError(f"{text} must be > 0")
     return value
@@ -120,14 +92,14 @@ def _name(what: str, allow_empty: bool = False):
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="python3 -m isph_fenicsx", description=__doc__, formatter_class=_RawHelp)
+    parser = _Parser(prog="python3 -m isph_fenicsx", description=__doc__, formatter_class=DefaultsHelpFormatter)
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--verbose", action="store_true",
                         help="show the form compiler's log (FFCx, UFL, C compiler)")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def command(name, help, description):
-        return sub.add_parser(name, help=help, description=description, formatter_class=_Help,
+        return sub.add_parser(name, help=help, description=description, formatter_class=DefaultsHelpFormatter,
                               parents=[common])
 
     run = command("run", "one collapse", "One collapse; outputs in RUNS_DIR/<id>/ (fields.xdmf, "
@@ -139,18 +111,18 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--rheology", default="paper-dry",
                      help="paper-dry, paper-S10/S20/S30, paper-saturated, file:<path>, "
                           "mu-i:<mu_s>,<mu_2>,<I0>")
-    run.add_argument("--slip-length", type=_number, default=cases.SLIP_LENGTH, metavar="M",
+    run.add_argument("--slip-length", type=finite_number, default=cases.SLIP_LENGTH, metavar="M",
                      help="Navier slip length on the bed in m, > 0")
-    run.add_argument("--cells-per-metre", type=_number, default=FIG15_RESOLUTION, metavar="N",
+    run.add_argument("--cells-per-metre", type=finite_number, default=FIG15_RESOLUTION, metavar="N",
                      help="mesh resolution in cells per metre (h = 1/N m), >= 20")
-    run.add_argument("--t-end", type=_number, default=None, metavar="S",
+    run.add_argument("--t-end", type=finite_number, default=None, metavar="S",
                      help=f"end time in s, > 0 (default: {cases.FIG15_T_END} for fig15; "
                           f"{cases.FIG17_T_MAX}, the maximum time, for fig17)")
-    run.add_argument("--saturation", type=_number, default=None, metavar="S",
+    run.add_argument("--saturation", type=finite_number, default=None, metavar="S",
                      help="fig17 only: saturation (fraction in [0, 1]) for the bulk density of "
                           "Eq. (26); needed when the rheology is not a paper preset (default: "
                           "the preset's saturation)")
-    run.add_argument("--stop-speed", type=_number, default=None, metavar="M_S",
+    run.add_argument("--stop-speed", type=finite_number, default=None, metavar="M_S",
                      help="stop when the granular mass is slower than this, m/s, >= 0; 0 runs to "
                           f"--t-end (default: {cases.FIG17_STOP_SPEED} for fig17, 0 for fig15)")
     run.add_argument("--id", type=_name("--id"), default=None,
@@ -166,12 +138,12 @@ def _parser() -> argparse.ArgumentParser:
                       "runs/collapse/fig<N><tag>_..._n<cells>/ are emptied and rerun (see `run "
                       "--help`); then results/<fig><tag>.csv, _surfaces.csv and provenance, and "
                       "the figure.")
-        cmd.add_argument("--cells-per-metre", type=_number, default=res, metavar="N",
+        cmd.add_argument("--cells-per-metre", type=finite_number, default=res, metavar="N",
                          help="mesh resolution in cells per metre (h = 1/N m), >= 20")
-        cmd.add_argument("--t-end", type=_number, default=t_end, metavar="S", help=what)
+        cmd.add_argument("--t-end", type=finite_number, default=t_end, metavar="S", help=what)
         cmd.add_argument("--tag", type=_name("--tag", allow_empty=True), default="",
                          help="suffix of the result files and run folders (e.g. _n150)")
-        cmd.add_argument("--slip-length", type=_number, default=cases.SLIP_LENGTH, metavar="M",
+        cmd.add_argument("--slip-length", type=finite_number, default=cases.SLIP_LENGTH, metavar="M",
                          help="Navier slip length on the bed in m, > 0")
         _add_regularisation(cmd)
     sub.choices["sim-fig15"].add_argument(
@@ -195,13 +167,13 @@ def _parser() -> argparse.ArgumentParser:
 
 def _add_regularisation(cmd) -> None:
     defaults = Regularisation()
-    cmd.add_argument("--mu-max", type=_number, default=defaults.mu_max, metavar="PA_S",
+    cmd.add_argument("--mu-max", type=finite_number, default=defaults.mu_max, metavar="PA_S",
                      help="viscosity cap in Pa s, > 0")
-    cmd.add_argument("--inertia-min", type=_number, default=defaults.inertia_min, metavar="I",
+    cmd.add_argument("--inertia-min", type=finite_number, default=defaults.inertia_min, metavar="I",
                      help="floor on the inertia number I, >= 0 (0: off)")
-    cmd.add_argument("--gamma-dot-min", type=_number, default=defaults.gamma_dot_min,
+    cmd.add_argument("--gamma-dot-min", type=finite_number, default=defaults.gamma_dot_min,
                      metavar="PER_S", help="floor on the shear rate in 1/s, > 0")
-    cmd.add_argument("--p-min", type=_number, default=defaults.p_min, metavar="PA",
+    cmd.add_argument("--p-min", type=finite_number, default=defaults.p_min, metavar="PA",
                      help="floor on the pressure in the inertia number, Pa, > 0")
 
 
