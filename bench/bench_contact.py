@@ -32,9 +32,12 @@ from base.provenance import write_with_provenance  # noqa: E402
 TIME_STEP_SAFETY = 0.3
 
 
-def build(material, saturation, table_dir, positions, cell_size):
-    O.reset()
-    law = contact_law(material, saturation, table_dir)
+def build(material, saturation, table_dir, positions, cell_size, law_of=contact_law, reset=True):
+    """The assembly in a periodic cell under the law ``law_of(material, saturation, table_dir)``
+    (``reset=False`` adds it to the current scene's ``O``)."""
+    if reset:
+        O.reset()
+    law = law_of(material, saturation, table_dir)
     O.periodic = True
     O.cell.setBox(cell_size)
     O.materials.append(law.material)

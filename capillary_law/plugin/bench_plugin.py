@@ -26,30 +26,15 @@ sys.path[:0] = [str(ROOT)]
 import bench.bench_contact as B  # noqa: E402
 from capillary_law.plugin.plugin_law import plugin_contact_law  # noqa: E402
 from capillary_law.yade_contact import contact_law  # noqa: E402
-from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, Matrix3,  # noqa: E402
-                  NewtonIntegrator, timing, utils)
+from yade import O, Matrix3, timing, utils  # noqa: E402
 
 LAWS = {"dry": (contact_law, False), "wet_engines": (contact_law, True),
         "wet_plugin": (plugin_contact_law, True)}
 
 
-def build(material, factory, saturation, table_dir, positions, cell_size, reset=True):
-    if reset:
-        O.reset()
-    law = factory(material, saturation, table_dir)
-    O.periodic = True
-    O.cell.setBox(cell_size)
-    O.materials.append(law.material)
-    for center in positions:
-        O.bodies.append(utils.sphere(center, material.particle_radius_m, material=law.material))
-    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]), law.interaction_loop,
-                 *law.after_interactions, NewtonIntegrator(damping=0.0)]
-    O.dt = B.TIME_STEP_SAFETY * material.rayleigh_time_step_s
-
-
 def measure(material, name, saturation, table_dir, assembly, shear_rate, steps, engine_timing):
     factory, wet = LAWS[name]
-    build(material, factory, saturation if wet else 0.0, table_dir, *assembly)
+    B.build(material, saturation if wet else 0.0, table_dir, *assembly, law_of=factory)
     O.cell.velGrad = Matrix3(0, shear_rate, 0, 0, 0, 0, 0, 0, 0)
     O.run(steps // 4, True)
     O.timingEnabled = engine_timing
@@ -77,7 +62,7 @@ def interleaved(material, saturation, table_dir, assembly, shear_rate, steps, ch
         if i:
             O.switchToScene(O.addScene())
         factory, wet = LAWS[name]
-        build(material, factory, saturation if wet else 0.0, table_dir, *assembly, reset=(i == 0))
+        B.build(material, saturation if wet else 0.0, table_dir, *assembly, law_of=factory, reset=(i == 0))
         scene[name] = O.thisScene
         O.cell.velGrad = Matrix3(0, shear_rate, 0, 0, 0, 0, 0, 0, 0)
         for _ in range(steps // 4):
