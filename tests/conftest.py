@@ -1,9 +1,12 @@
 """Test set-up: the project on sys.path; ``yade`` is imported through ``capillary_law.yade_env``
 (its path on Debian, quietly), so a test that needs YADE skips cleanly where it is absent."""
+import os
 import sys
 from pathlib import Path
 
 import pytest
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # before any test imports YADE or dolfinx (OpenMP)
 
 ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
