@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from base.materials import read_material_file
-from base.run_params import RunParams, RunParamsError
+from base.run_params import DEFAULTS, RunParams, RunParamsError
 from base.steady_state import mean_profile, profile_nonlinearity, series_statistics
 
 PARAMS, SERIES, PROFILES, SUMMARY = "params.json", "timeseries.csv", "profiles.csv", "summary.json"
@@ -245,7 +245,8 @@ def steady_profile_nonlinearity(run_dir: Path, summary: dict) -> float:
 def load_summaries(runs_dir: Path, settings: tuple[str, ...] = ()) -> pd.DataFrame:
     """One row per finished run under ``runs_dir``: its summary keys, ``git_commit``,
     ``yade_version`` and ``date_utc`` of its provenance, the parameters named in ``settings``
-    (from the provenance where the summary lacks them) and ``profile_nonlinearity``."""
+    (from the provenance where the summary lacks them, their default where it lacks them too:
+    they were added since) and ``profile_nonlinearity``."""
     rows = []
     for path in sorted(Path(runs_dir).glob(f"*/{SUMMARY}")):
         summary = read_json(path)
@@ -254,8 +255,8 @@ def load_summaries(runs_dir: Path, settings: tuple[str, ...] = ()) -> pd.DataFra
         summary["yade_version"] = prov.get("yade_version")
         summary["date_utc"] = prov.get("date_utc")
         parameters = prov.get("parameters", {})
-        for name in settings:
-            summary.setdefault(name, parameters.get(name))
+        for name in settings:  # a parameter added since the run was made had its default
+            summary.setdefault(name, parameters.get(name, DEFAULTS.get(name)))
         summary["profile_nonlinearity"] = steady_profile_nonlinearity(path.parent, summary)
         rows.append(summary)
     if not rows:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import ast
 import math
+import os
 from functools import cached_property
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -43,6 +44,11 @@ def window_steps(shear_rate: float, time_step: float) -> tuple[int, int]:
 
 CELLS = {"walls": ("lattice", "random"), "periodic": ("random", "lattice")}
 """Cell types and the initial packings each takes, its default first."""
+WET_LAWS = ("engines", "plugin")
+"""How the pendular law is computed: YADE's Mindlin law plus its tabulated capillary engine
+(``capillary_law.yade_contact``), or the compiled ConstantBridge Law2 (``capillary_law/plugin``)."""
+PLUGIN_LIBRARY = "lib/x86_64-linux-gnu/yade-double/plugin/libConstantCapillary.so"
+"""Where ``capillary_law/plugin/build.sh`` puts the plugin under the ``YADE_PREFIX`` it lays out."""
 
 
 class RunParamsError(ValueError):
@@ -70,6 +76,7 @@ class RunParams:
     cell: str = "walls"
     n_grains: int = 1000
     packing: str = ""
+    wet_law: str = "engines"
     out_dir: str = "runs"
     run_id: str = ""
 
@@ -123,6 +130,12 @@ class RunParams:
                 bad("wall_speed_m_s", "a periodic cell has no wall: give inertia_number")
             if not 100 <= self.n_grains:
                 bad("n_grains", "must be >= 100")
+        if self.wet_law not in WET_LAWS:
+            bad("wet_law", f"must be one of {', '.join(WET_LAWS)}")
+        prefix = os.environ.get("YADE_PREFIX", "")
+        if self.wet_law == "plugin" and not (prefix and (Path(prefix) / PLUGIN_LIBRARY).is_file()):
+            bad("wet_law", f"needs YADE_PREFIX (now {prefix!r}) to be a prefix holding "
+                f"{PLUGIN_LIBRARY} (build it with capillary_law/plugin/build.sh)")
         if not isinstance(self.gravity, bool):
             bad("gravity", "must be True or False")
         try:
@@ -195,6 +208,7 @@ class RunParams:
                        if getattr(self, name) != DEFAULTS[name])
         tags += "" if self.gravity else "_nogravity"
         tags += "" if self.material == DEFAULTS["material"] else f"_{Path(self.material).stem}"
+        tags += "" if self.wet_law == DEFAULTS["wet_law"] else f"_{self.wet_law}"
         return (f"{self.cell}_{shape}_S{self.saturation:.3g}_"
                 f"sig{self.normal_stress_Pa:.4g}_{drive}_seed{self.seed}{tags}")
 
@@ -230,6 +244,9 @@ HELP = {
     "n_grains": "grains of the periodic cell (the wall cell counts them from case and n_z)",
     "packing": "initial packing: lattice (the walls' default, the paper's protocol) or random "
                "(the periodic cell's default; in the wall cell a cloud settled under the load)",
+    "wet_law": "how the pendular contact law is computed: engines (YADE's Mindlin law and its "
+               "tabulated capillary engine) or plugin (the compiled ConstantBridge Law2 of "
+               "capillary_law/plugin; needs YADE_PREFIX set as its build.sh says)",
     "out_dir": "folder of the run folders",
     "run_id": "run folder name (default: built from the parameters)",
 }
@@ -241,7 +258,7 @@ NOT_PHYSICS = ("max_wall_time_s", "out_dir", "run_id")
 NUMBER_TAGS = {"dt_safety": "dt", "strain_limit": "strain", "min_strain": "minstrain",
                "target_rel_error": "err"}
 """Numeric parameters left out of the run id at their defaults, and their tags otherwise."""
-OPTIONS = (*NUMBER_TAGS, "gravity", "material")
+OPTIONS = (*NUMBER_TAGS, "gravity", "material", "wet_law")
 """Every result-changing parameter the run id leaves out at its default (it tags the others)."""
 
 

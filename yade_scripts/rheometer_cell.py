@@ -48,7 +48,10 @@ class RheometerCell:
         self.params = params
         self.run_dir = run_dir
         self.material = params.grain_material
-        self.law = contact_law(self.material, params.saturation, run_dir / TABLE_DIR)
+        law_of = contact_law
+        if params.wet_law == "plugin":  # the compiled Law2, loaded from YADE_PREFIX
+            from capillary_law.plugin.plugin_law import plugin_contact_law as law_of
+        self.law = law_of(self.material, params.saturation, run_dir / TABLE_DIR)
         self.time_step = params.time_step()
         self.shear_rate = self.nominal_shear_rate()
         self.sample_every, self.window_steps = window_steps(self.shear_rate, self.time_step)

@@ -19,7 +19,7 @@ tables = Path(tempfile.mkdtemp())
 
 
 def run(name, steps):
-    P.build(material, P.LAWS[name][0], 0.1, tables, *assembly)
+    P.B.build(material, 0.1, tables, *assembly, law_of=P.LAWS[name][0])
     O.cell.velGrad = Matrix3(0, 5.0, 0, 0, 0, 0, 0, 0, 0)
     O.run(steps, True)
     forces = np.array([O.forces.f(i) for i in range(len(O.bodies))])

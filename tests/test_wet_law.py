@@ -1,0 +1,86 @@
+"""The run option ``wet_law``: validated before any run and tagged in the run id; with the
+compiled ConstantBridge plugin (capillary_law/plugin) a wet periodic cell carries Rumpf's
+capillary stress, as with YADE's capillary engine (tests/test_periodic_cell.py)."""
+import math
+import os
+import subprocess
+
+import pandas as pd
+import pytest
+
+from base.run_params import PLUGIN_LIBRARY, RunParams, RunParamsError
+from tests.conftest import ROOT
+
+WET = dict(cell="periodic", saturation=0.1, inertia_number=0.01)
+
+
+def test_wet_law_is_validated_and_tags_the_run_id(tmp_path, monkeypatch):
+    engines = RunParams(**WET)
+    assert engines.wet_law == "engines"
+    assert engines.identifier() == "periodic_N1000_random_S0.1_sig1000_I0.01_seed1"  # as committed
+    with pytest.raises(RunParamsError, match="wet_law = 'tables': must be one of engines, plugin"):
+        RunParams(**WET, wet_law="tables")
+    monkeypatch.delenv("YADE_PREFIX", raising=False)
+    with pytest.raises(RunParamsError, match="wet_law = 'plugin': needs YADE_PREFIX"):
+        RunParams(**WET, wet_law="plugin")
+    monkeypatch.setenv("YADE_PREFIX", str(tmp_path))  # a prefix without the library
+    with pytest.raises(RunParamsError, match="wet_law = 'plugin': needs YADE_PREFIX"):
+        RunParams(**WET, wet_law="plugin")
+    library = tmp_path / PLUGIN_LIBRARY
+    library.parent.mkdir(parents=True)
+    library.touch()
+    plugin = RunParams(**WET, wet_law="plugin")
+    assert plugin.identifier() == engines.identifier() + "_plugin"
+    assert plugin.differences(engines.to_dict()) == ["wet_law = 'engines' (now 'plugin')"]
+    # a params.json written before the option existed describes an engines run
+    before = {k: v for k, v in engines.to_dict().items() if k != "wet_law"}
+    assert RunParams.from_mapping(before) == engines
+
+
+def test_the_command_line_refuses_the_plugin_without_its_prefix(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "YADE_PREFIX"}
+    proc = subprocess.run(["/usr/bin/python3", "-m", "yade_scripts.shear_cell", "--cell", "periodic",
+                           "--saturation", "0.1", "--inertia-number", "0.01", "--wet-law", "plugin",
+                           "--out-dir", str(tmp_path)], cwd=tmp_path,
+                          env={**env, "PYTHONPATH": str(ROOT)}, capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 2 and proc.stdout == "" and list(tmp_path.iterdir()) == []
+    assert proc.stderr.startswith("shear_cell: error: wet_law = 'plugin': needs YADE_PREFIX")
+    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+
+
+def plugin_loaded() -> bool:
+    try:
+        from capillary_law.plugin.plugin_law import plugin_available
+    except ImportError:  # no YADE
+        return False
+    return plugin_available()
+
+
+@pytest.mark.skipif(not plugin_loaded(), reason="the ConstantBridge plugin is not loaded: build "
+                    "it with capillary_law/plugin/build.sh and export YADE_PREFIX=<BUILD_DIR>/prefix")
+def test_with_the_plugin_the_capillary_stress_is_rumpfs_and_the_servo_holds_the_total(tmp_path):
+    """tests/test_periodic_cell.py's Rumpf check with wet_law = 'plugin': the Love-Weber stress
+    of the bridges (from the fCap the plugin's Law2 stores) is phi Z_b F_cap / (pi d^2) window by
+    window, and the servo holds contact plus capillary stress at sigma."""
+    from yade import O
+    from yade_scripts import runner
+    from capillary_law.bridge import half_filling_angle
+    from capillary_law.plugin.plugin_law import LAW2
+
+    p = RunParams(cell="periodic", n_grains=400, inertia_number=0.05, strain_limit=1.0,
+                  min_strain=1.0, saturation=0.2, wet_law="plugin", out_dir=str(tmp_path))
+    s = runner.run(p, quiet=True)
+    names = [type(e).__name__ for e in O.engines]
+    assert "Law2_ScGeom_CapillaryPhys_Capillarity" not in names
+    assert [type(f).__name__ for f in O.engines[names.index("InteractionLoop")].lawDispatcher.functors] \
+        == [LAW2]
+    series = pd.read_csv(tmp_path / p.identifier() / "timeseries.csv")
+    R, d, theta, psi = 0.5e-3, 1e-3, math.radians(30.0), 0.0728
+    f_cap = 2 * math.pi * R * psi * (math.cos(theta) + math.cos(half_filling_angle(0.2) + theta))
+    rumpf = series.packing_fraction * (2 * series.bridges / 400) * f_cap / (math.pi * d**2)
+    steady = series.strain > 0.5 * series.strain.max()
+    assert steady.sum() >= 8 and (series.bridges[steady] > 400).all()
+    ratio = -series.capillary_normal_stress_Pa[steady] / rumpf[steady]
+    assert ratio.min() > 0.95 and ratio.max() < 1.05, ratio.describe()
+    assert s["measured_normal_stress_Pa"] == pytest.approx(p.normal_stress_Pa, rel=0.06)
