@@ -119,8 +119,10 @@ def redistance(phi: fem.Function, corrections: int = 2) -> None:
 class LevelSetAdvector:
     """d phi/dt + u . grad phi = 0, Crank-Nicolson in time, SUPG-stabilised P1 in space.
 
-    ``velocity`` is a vector Function; ``advance(dt)`` moves ``phi`` one step with the
-    velocity it holds at that moment (the caller sets it, e.g. to the last solved velocity).
+    ``velocity`` is a vector Function or a UFL vector expression of Functions (the collapse
+    solver passes ``solver.BedRowVelocity.velocity``); ``advance(dt)`` moves ``phi`` one step
+    with the velocity it holds at that moment (the caller sets it, e.g. to the last solved
+    velocity).
     """
 
     def __init__(self, phi: fem.Function, velocity: fem.Function):

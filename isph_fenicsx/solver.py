@@ -5,14 +5,18 @@ Equations, one-fluid form on the box [0, L] x [0, H]:
     rho(phi) (du/dt + (u . grad) u) = -grad p + div(2 mu D(u)) + rho(phi) g,    div u = 0,
 
 with D(u) the strain-rate tensor and phi the level set (phi > 0 in the granular material).
-Density and viscosity are blended across the interface with a smoothed Heaviside H_eps(phi):
-rho = rho_a + (rho_g - rho_a) H, mu = mu_a + (mu_g - mu_a) H. The granular density rho_g is the
-bulk density (Eq. 26 for a wet material); mu_g is the rheology of ``rheology.py`` (Eqs. 24-25 or
-mu(I)) evaluated with |gamma_dot| = sqrt(2 D:D) and the local pressure p, per cell.
+The density is blended across the interface with a smoothed Heaviside H_eps(phi),
+rho = rho_a + (rho_g - rho_a) H; the viscosity is the granular one, mu_g, wherever H > 0 (every
+cell that carries granular mass, including the interface band) and the air's, mu_a, where H = 0
+(``CollapseSolver.update_viscosity`` says why). The granular density rho_g is the bulk density
+(Eq. 26 for a wet material); mu_g is the rheology of ``rheology.py`` (Eqs. 24-25 or mu(I))
+evaluated with |gamma_dot| = sqrt(2 D:D) and the local pressure p, per cell.
 
 Discretisation: Taylor-Hood P2/P1 on a structured triangle mesh; backward Euler in time with the
-convecting velocity lagged (Oseen linearisation); level set P1 (``levelset.py``), advected with the
-velocity of the previous step before each flow solve, redistanced every ``reinit_every`` steps.
+convecting velocity lagged (Oseen linearisation); level set P1 (``levelset.py``), advected before
+each flow solve with the velocity of the previous step, except in the first row of cells along the
+bed, where the row's flux velocity is used (``BedRowVelocity``: the contact line of a no-slip bed),
+and redistanced every ``reinit_every`` steps.
 
 Nonlinear viscosity: Picard (fixed-point) iteration inside each step. Iterate k: mu^k from
 (u^k, p^k) at cell midpoints, relaxed geometrically, mu <- mu_old^(1-w) mu^w (w =
@@ -22,7 +26,8 @@ last increment are recorded per step, and steps that hit ``picard_max`` are coun
 
 Boundary conditions:
 * bed (y = 0): no penetration, Navier partial slip u_x = l_s du_x/dy, i.e. a wall shear stress
-  mu u_x / l_s, imposed weakly with the local (blended) viscosity;
+  mu u_x / l_s, imposed weakly with the local cell viscosity; l_s -> 0 is a no-slip bed (the
+  contact line still moves: ``BedRowVelocity``);
 * left wall (x = 0, the back wall of the column) and right wall (x = L): free slip (u_x = 0);
 * top (y = H): free slip (u_y = 0), a closed box of air; the pressure is fixed to 0 at the
   top-left corner, so p is the gauge pressure relative to the air at the top.
@@ -173,6 +178,7 @@ class CollapseSolver:
         self.mesh = mesh.create_rectangle(comm, [[0.0, 0.0], [dom.length, dom.height]], [nx, ny],
                                           mesh.CellType.triangle)
         self.h = min(dom.length / nx, dom.height / ny)
+        self.cell_size = (dom.length / nx, dom.height / ny)
         self.eps = config.interface_half_width_cells * self.h
         self._build_spaces()
         self._init_levelset()
@@ -204,7 +210,8 @@ class CollapseSolver:
         # so the exact P1 area of {phi > 0} is the polygon area instead of losing a cell strip.
         offset = 1e-9 * self.h
         self.phi.interpolate(lambda x: shape.signed_distance(x[0], x[1], right_wall=length) + offset)
-        self.advector = LevelSetAdvector(self.phi, self.u_n)
+        self.bed_row = BedRowVelocity(self.u_n, *self.cell_size)
+        self.advector = LevelSetAdvector(self.phi, self.bed_row.velocity)
         self.initial_area = material_area(self.phi)
 
     def _boundary_conditions(self):
@@ -272,10 +279,25 @@ class CollapseSolver:
         return smoothed_heaviside_array(self._cell_values(self._phi_mid), self.eps)
 
     def update_viscosity(self, relaxation: float) -> None:
-        """mu = mu_a + (mu_g(|gamma_dot|, p) - mu_a) H at cell midpoints, relaxed geometrically."""
+        """Cell viscosity: mu_g(|gamma_dot|, p) where H > 0, mu_a where H = 0; relaxed geometrically.
+
+        The smoothed Heaviside spreads the granular mass over the interface band: the density
+        there is rho_a + (rho_g - rho_a) H and the pressure p is the weight of that smeared
+        mass. A frictional material yields when |tau| = mu(I) p, whatever its amount, and the
+        viscosity mu_g = mu(I) p / |gamma_dot| (or Eqs. 24-25) already carries the local p, so
+        it is the viscosity of the band as well: shear stress / pressure stays mu(I), and the
+        band is as strong as the bulk relative to its own weight. Blending it arithmetically,
+        mu_a + (mu_g - mu_a) H, would lower the friction coefficient of the band to H mu(I),
+        0.5 mu_s on the zero contour and 0 at its outer edge: every layer thinner than the band
+        (the front, a sheet on the bed, the surface of the deposit) would flow on slopes down to
+        that weaker friction and the column would not stop. Cells without granular mass (H = 0)
+        are air, mu_a (air stresses mu_a |gamma_dot| are negligible against granular ones); the
+        viscosity is never set below mu_a.
+        """
         cfg = self.config
         mu_g = cfg.rheology.viscosity(self._cell_values(self._gamma_dot), self._cell_values(self._pressure))
-        mixed = cfg.air_viscosity + (mu_g - cfg.air_viscosity) * self.granular_fraction()
+        mixed = np.where(self.granular_fraction() > 0.0, np.maximum(mu_g, cfg.air_viscosity),
+                         cfg.air_viscosity)
         old = self.mu.x.array
         self.mu.x.array[:] = np.exp((1.0 - relaxation) * np.log(old) + relaxation * np.log(mixed))
 
@@ -347,6 +369,7 @@ class CollapseSolver:
             if self.time + dt > target - 1e-9:
                 dt = target - self.time
             self.dt.value = dt
+            self.bed_row.update()
             self.advector.advance(dt)
             self.step += 1
             if self.step % cfg.reinit_every == 0:
@@ -399,3 +422,75 @@ def navier_slip_term(mu, slip_length: float, u, v, tangent, ds):
     """
     t = ufl.as_vector(tangent)
     return mu / slip_length * ufl.dot(u, t) * ufl.dot(v, t) * ds
+
+
+class BedRowVelocity:
+    """Velocity that advects the level set: the flow velocity, except in the first row of cells.
+
+    In the row 0 < y < h_1 along the bed (h_1 the cell height) it is the divergence-free field
+
+        u_1 = (psi(x) / h_1, -(y / h_1) dpsi/dx),   psi(x) = int_0^h_1 u_x(x, y) dy,
+
+    the flux of the flow through the row spread uniformly over its height. Why: on a no-slip
+    bed u = 0 on the bed nodes of the level set, so the contact line between granular material
+    and air cannot move (the moving contact line paradox of a no-slip wall, Huh & Scriven 1971,
+    J. Colloid Interface Sci. 35:85). The granular front then overruns its own contact point: a
+    sub-cell air film is left under the outflowing material, which slides on it and is lost
+    into it. A finite-volume (VOF) solver with a no-slip wall transports its volume fraction
+    through the faces of the first cell row with the row's velocity, which moves the contact
+    line with the flux of that row (a numerical slip over one cell, Renardy, Renardy & Li 2001,
+    J. Comput. Phys. 171:243; Afkhami, Zaleski & Bussmann 2009, J. Comput. Phys. 228:5370).
+    ``u_1`` does the same for the level set: the flow keeps its no-slip (or Navier) bed and its
+    bed friction, and the contact line advances with the mean velocity of the first row. ``u_1``
+    has no normal velocity on the bed, div u_1 = 0, and its normal velocity on y = h_1,
+    -dpsi/dx, is the flow's u_y(x, h_1) for a divergence-free u (up to Simpson's rule and the
+    weak incompressibility of Taylor-Hood): the row exchanges the flow's flux with the rest of
+    the domain, so the granular area is conserved. The slip is confined to one cell row and
+    vanishes with h; the mesh dependence of the runout measures it (README).
+
+    psi is Simpson's rule on the P2 nodes of the row (y = 0, h_1 / 2, h_1), which lie on the
+    vertical lines x = k h_x / 2 of the structured mesh; psi is a P2 function of x alone, so
+    u_1 is exactly divergence-free in each cell. ``update()`` recomputes psi from the current
+    velocity (call it before each advection step); the values are gathered from all MPI ranks.
+    """
+
+    SIMPSON = np.array([1.0, 4.0, 1.0]) / 6.0
+
+    def __init__(self, velocity: fem.Function, cell_width: float, cell_height: float):
+        space = velocity.function_space
+        domain = space.mesh
+        self.u = velocity
+        self.row_height = cell_height
+        self._half = (0.5 * cell_width, 0.5 * cell_height)
+        scalar = fem.FunctionSpace(domain, ("CG", 2))
+        self.flux = fem.Function(scalar, name="first_row_flux")
+        tol = 1e-6 * cell_height
+        coords = scalar.tabulate_dof_coordinates()
+        self._row_dofs = np.flatnonzero(coords[:, 1] < cell_height + tol)
+        self._row_keys = np.rint(coords[self._row_dofs, 0] / self._half[0]).astype(np.int64)
+        n_owned = space.dofmap.index_map.size_local
+        vcoords = space.tabulate_dof_coordinates()[:n_owned]
+        self._v_dofs = np.flatnonzero(vcoords[:, 1] < cell_height + tol)
+        self._v_keys = np.rint(vcoords[self._v_dofs, 0] / self._half[0]).astype(np.int64)
+        self._v_levels = np.rint(vcoords[self._v_dofs, 1] / self._half[1]).astype(np.int64)
+        if np.any(np.abs(vcoords[self._v_dofs, 1] - self._v_levels * self._half[1]) > tol):
+            raise ValueError("BedRowVelocity needs the P2 nodes of the first cell row at y = 0, h/2, h")
+        lines = np.unique(np.concatenate(domain.comm.allgather(self._v_keys)), return_counts=True)[1]
+        if np.any(lines != 3):
+            raise ValueError("BedRowVelocity needs three P2 nodes on every vertical line of the first row")
+        x = ufl.SpatialCoordinate(domain)
+        first_row = ufl.as_vector((self.flux / cell_height, -x[1] / cell_height * self.flux.dx(0)))
+        self.velocity = ufl.conditional(ufl.lt(x[1], cell_height), first_row, velocity)
+
+    def update(self) -> None:
+        """psi(x) from the velocity the Function holds now."""
+        bs = self.u.function_space.dofmap.index_map_bs
+        ux = self.u.x.array.reshape(-1, bs)[self._v_dofs, 0]
+        comm = self.u.function_space.mesh.comm
+        keys = np.concatenate(comm.allgather(self._v_keys))
+        levels = np.concatenate(comm.allgather(self._v_levels))
+        values = np.concatenate(comm.allgather(ux))
+        lines, where = np.unique(keys, return_inverse=True)
+        psi = np.zeros(len(lines))
+        np.add.at(psi, where, self.row_height * self.SIMPSON[levels] * values)
+        self.flux.x.array[self._row_dofs] = psi[np.searchsorted(lines, self._row_keys)]
