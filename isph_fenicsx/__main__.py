@@ -6,7 +6,10 @@ Commands (``<command> --help`` lists each one's options, units and defaults):
              --cells-per-metre, --t-end, --saturation, --id; outputs in runs/collapse/<id>/
   sim-fig15  the Fig. 15 run, writes results/fig15.csv, fig15_surfaces.csv, provenance
   sim-fig17  the five Fig. 17 runs, writes results/fig17.csv, fig17_surfaces.csv, provenance
-  plot-fig15, plot-fig17   figures from the committed results (seconds)
+  sim-dem-comparison  every finished DEM collapse (runs/collapse_dem/) beside the same column
+             in the continuum solver with the periodic cell's law; results/collapse_dem_vs_
+             continuum.csv, _series.csv, the figure (dem_comparison.py)
+  plot-fig15, plot-fig17, plot-dem-comparison   figures from the committed results (seconds)
   demo       a coarse, short Fig. 15 collapse end to end (about a minute)
 
 Bad input (unknown preset, slip length <= 0, --t-end 0, a column outside the domain, ...) stops
@@ -38,7 +41,7 @@ from mpi4py import MPI
 from base.cli import DefaultsHelpFormatter, OneLineParser, finite_number
 from base.materials import MaterialError
 
-from . import campaign, cases, plotting
+from . import campaign, cases, dem_comparison, plotting
 from .geometry import Domain, GeometryError, rectangle_column, trapezoid_column
 from .rheology import Regularisation, RheologyError, parse_rheology
 from .solver import ConfigError
@@ -76,6 +79,16 @@ def _positive(text: str) -> float:
     value = finite_number(text)
     if not value > 0:
         raise argparse.ArgumentTypeError(f"{text} must be > 0")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text} must be >= 1")
     return value
 
 
@@ -179,6 +192,21 @@ def _parser() -> argparse.ArgumentParser:
                                           help="as for `run`")
     sub.choices["sim-fig17"].add_argument("--cases", default=",".join(cases.FIG17_CASES),
                                           help="comma-separated subset of the Fig. 17 cases")
+    dem = command("sim-dem-comparison", "the DEM collapses beside the continuum solver",
+                  "Every finished DEM collapse under DEM_RUNS run again as the same column in the "
+                  "continuum solver (isph_fenicsx/dem_comparison.py says how: density, gravity, "
+                  "no-slip bed, law, mesh); run folders runs/collapse/dem_<run id>/ are emptied "
+                  "and rerun; then results/collapse_dem_vs_continuum.csv, _series.csv and the "
+                  "figure.")
+    dem.add_argument("--dem-runs", type=Path, default=campaign.DEM_RUNS, metavar="DEM_RUNS",
+                     help="folder of the DEM collapse run folders")
+    dem.add_argument("--law-file", type=Path, default=Path(dem_comparison.LAW_FILE),
+                     help="the rheology file of the law (schema 2, kind cohesive-mu-i)")
+    dem.add_argument("--cells-per-height", type=_positive_int,
+                     default=dem_comparison.CELLS_PER_HEIGHT, metavar="N",
+                     help="mesh cells over the column height H0")
+    command("plot-dem-comparison", "the DEM comparison figure from the committed results",
+            "Figure from results/collapse_dem_vs_continuum*.csv; runs no simulation.")
     for name in ("plot-fig15", "plot-fig17"):
         command(name, f"{name[5:].replace('fig', 'Fig. ')} from the committed results (seconds)",
                 "Figure from results/<fig><tag>.csv (and _surfaces.csv); runs no simulation."
@@ -454,7 +482,10 @@ def main(argv=None) -> int:
                 config, run_id = _run_config(args)
                 folder = Path(args.runs_dir) / run_id
             elif args.command in ("sim-fig15", "sim-fig17"):
-                _sim_configs(args)  # every run of the command validated before the first starts
+                _sim_configs(args)
+            elif args.command == "sim-dem-comparison":
+                comparison = campaign.dem_comparison_cases(args.dem_runs, args.law_file,
+                                                           args.cells_per_height)  # every run of the command validated before the first starts
             elif args.command == "demo":
                 config, run_id = cases.fig15_config(cells_per_metre=100.0, t_end=0.1), "demo"
                 config.validate()
@@ -485,6 +516,14 @@ def main(argv=None) -> int:
                                    tag=args.tag, slip_length=args.slip_length,
                                    regularisation=_regularisation(args))
                 print("\n".join(map(str, plotting.plot_fig17(tag=args.tag))))
+            elif args.command == "sim-dem-comparison":
+                for _, dem_run, _ in comparison:  # all at once, as for sim-fig17
+                    folders.claim(_run_folder(f"dem_{dem_run.run_id}"))
+                campaign.run_config = _claiming_run_config(folders, run_config)
+                campaign.sim_dem_comparison(comparison, args.law_file, args.dem_runs)
+                print("\n".join(map(str, plotting.plot_dem_comparison())))
+            elif args.command == "plot-dem-comparison":
+                print("\n".join(map(str, plotting.plot_dem_comparison())))
             elif args.command == "plot-fig15":
                 paths = plotting.plot_fig15(tag=args.tag) + plotting.plot_fig15_variants()
                 print("\n".join(map(str, paths)))

@@ -1,4 +1,5 @@
-"""Simulation campaigns behind Figs 15 and 17: run the cases, write results/*.csv with provenance.
+"""Simulation campaigns behind Figs 15 and 17 and the DEM comparison: run the cases, write
+results/*.csv with provenance.
 
 Definitions used in the tables:
 
@@ -13,10 +14,12 @@ Definitions used in the tables:
 from __future__ import annotations
 
 
+from pathlib import Path
+
 import numpy as np
 from mpi4py import MPI
 
-from . import cases
+from . import cases, dem_comparison
 from .records import REPO, SEGMENT_COLUMNS, segment_rows, write_result, write_run_folder
 from .solver import CollapseConfig, CollapseSolver, surface_height
 
@@ -112,4 +115,57 @@ def sim_fig17(cells_per_metre: float, t_max: float = cases.FIG17_T_MAX,
                                      (f"fig17{tag}_surfaces", surf,
                                       ["case", "time_s", *SEGMENT_COLUMNS])):
             write_result(RESULTS / f"{name}.csv", table, columns, params, wall)
+    return rows
+
+
+DEM_RUNS = REPO / "runs" / "collapse_dem"
+DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "column_length_m", "column_height_m",
+               "packing_fraction", "bulk_density_kg_m3", "cohesion_Pa", "cohesion_number",
+               "time_tau", "dem_at_rest", "dem_runout", "continuum_runout", "continuum_over_dem",
+               "dem_height_ratio", "continuum_height_ratio", "continuum_area_change_percent",
+               "continuum_stopped_by", "cells_per_metre", "continuum_wall_time_s"]
+DEM_SERIES_COLUMNS = ["run_id", "source", "time_tau", "runout"]
+
+
+def dem_comparison_cases(dem_runs: Path = DEM_RUNS, law_file: Path = REPO / dem_comparison.LAW_FILE,
+                         cells_per_height: int = dem_comparison.CELLS_PER_HEIGHT) -> list[tuple]:
+    """(folder, DemCollapse, CollapseConfig) of every finished DEM collapse under ``dem_runs``,
+    each configuration validated; nothing runs."""
+    folders = sorted(path.parent for path in Path(dem_runs).glob("*/summary.json"))
+    if not folders:
+        raise dem_comparison.DemRunError(f"no finished DEM collapse in {dem_runs} "
+                                         "(make sim-collapse-dem)")
+    out = []
+    for folder in folders:
+        dem = dem_comparison.DemCollapse.read(folder)
+        config = dem_comparison.continuum_config(dem, law_file, cells_per_height)
+        config.validate()
+        out.append((folder, dem, config))
+    return out
+
+
+def sim_dem_comparison(comparison_cases: list[tuple], law_file: Path, dem_runs: Path,
+                       results: Path = RESULTS) -> list[dict]:
+    """Each DEM collapse of ``dem_comparison_cases`` beside its continuum run (``dem_comparison``);
+    writes results/collapse_dem_vs_continuum.csv and _series.csv."""
+    rows, series, params, wall = [], [], {}, 0.0
+    for folder, dem, config in comparison_cases:
+        record = run_config(config, f"dem_{dem.run_id}")
+        wall += record["wall_time_s"]
+        params[dem.run_id] = config.describe()
+        rows.append(dem_comparison.comparison_row(dem, config, record,
+                                                  max_height(record["final"].segments)))
+        dem_series = np.genfromtxt(folder / "timeseries.csv", delimiter=",", names=True)
+        series += [{"run_id": dem.run_id, "source": "dem", "time_tau": t, "runout": r}
+                   for t, r in zip(dem_series["time_tau"], dem_series["runout"])]
+        L0 = dem.column_length_m
+        series += [{"run_id": dem.run_id, "source": "continuum", "time_tau": 0.0, "runout": 0.0}]
+        series += [{"run_id": dem.run_id, "source": "continuum",
+                    "time_tau": row["time_s"] / dem.time_scale_s,
+                    "runout": (row["front_m"] - L0) / L0} for row in record["series"]]
+    if MPI.COMM_WORLD.rank == 0:
+        for name, table, columns in (("collapse_dem_vs_continuum", rows, DEM_COLUMNS),
+                                     ("collapse_dem_vs_continuum_series", series, DEM_SERIES_COLUMNS)):
+            write_result(Path(results) / f"{name}.csv", table, columns, params, wall,
+                         law_file=str(law_file), dem_runs=str(dem_runs))
     return rows

@@ -134,3 +134,31 @@ def plot_fig17(results: Path = RESULTS, tag: str = "") -> list[Path]:
     fig.suptitle("Fig. 17: trapezoid of the Table 1 sand, Eqs. (24)-(26), l_s = 0.016 m")
     fig.tight_layout()
     return _save(fig, f"fig17{tag}")
+
+
+def plot_dem_comparison(results: Path = RESULTS) -> list[Path]:
+    """Runout (L - L0)/L0 against t / tau of every DEM collapse beside the continuum solver's
+    run of the same column (results/collapse_dem_vs_continuum*.csv), and the final runouts."""
+    command = "make collapse-dem-vs-continuum"
+    table = read_csv(require(results / "collapse_dem_vs_continuum.csv", command))
+    series = read_csv(require(results / "collapse_dem_vs_continuum_series.csv", command))
+    fig, (ax, ax_f) = plt.subplots(1, 2, figsize=(12, 4.2))
+    for i, row in enumerate(table):
+        label = f"a = {float(row['aspect_ratio']):g}, S = {100 * float(row['saturation']):g} %"
+        for source, style in (("dem", "-"), ("continuum", "--")):
+            rows = [r for r in series if r["run_id"] == row["run_id"] and r["source"] == source]
+            ax.plot(_floats(rows, "time_tau"), _floats(rows, "runout"), style, color=f"C{i}",
+                    label=f"{label}, {source}")
+    ax.set(xlabel="t / tau, tau = sqrt(H0 / g)", ylabel="runout (L - L0) / L0",
+           title="front against time: DEM (solid), continuum (dashed)")
+    ax.legend(fontsize=7)
+    dem, continuum = _floats(table, "dem_runout"), _floats(table, "continuum_runout")
+    ax_f.scatter(dem, continuum, c=[f"C{i}" for i in range(len(table))])
+    top = 1.1 * max(max(dem), max(continuum))
+    ax_f.plot([0, top], [0, top], color="0.5", lw=1, label="equal")
+    ax_f.fill_between([0, top], [0, 0.85 * top], [0, 1.15 * top], color="0.9", label="within 15 %")
+    ax_f.set(xlim=(0, top), ylim=(0, top), xlabel="DEM final runout", ylabel="continuum final runout",
+             title="final runout")
+    ax_f.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, "collapse_dem_vs_continuum")

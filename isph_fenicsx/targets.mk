@@ -4,7 +4,8 @@ PYTHON ?= /usr/bin/python3
 ISPH = $(PYTHON) -m isph_fenicsx
 ISPH_NICE = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 nice -n 10 $(ISPH)
 
-.PHONY: fig15 fig17 sim-fig15 sim-fig17 demo-collapse bench-collapse
+.PHONY: fig15 fig17 sim-fig15 sim-fig17 demo-collapse bench-collapse collapse-dem-vs-continuum \
+	fig-collapse-dem
 
 ## fig15: Fig. 15 (dry column against the experiment) from results/fig15*.csv, seconds
 fig15:
@@ -21,6 +22,16 @@ sim-fig15:
 ## sim-fig17: rerun the five Fig. 17 collapses (about 15 min on one core), then the figure
 sim-fig17:
 	$(ISPH_NICE) sim-fig17
+
+## collapse-dem-vs-continuum: every finished DEM collapse (runs/collapse_dem/, make
+##        sim-collapse-dem) beside the same column in the continuum solver with the law of
+##        results/rheology.json; results/collapse_dem_vs_continuum*.csv and the figure
+collapse-dem-vs-continuum:
+	$(ISPH_NICE) sim-dem-comparison
+
+## fig-collapse-dem: the DEM-continuum figure from results/collapse_dem_vs_continuum*.csv, seconds
+fig-collapse-dem:
+	$(ISPH) plot-dem-comparison
 
 ## demo-collapse: a coarse, short Fig. 15 collapse end to end (about a minute)
 demo-collapse:

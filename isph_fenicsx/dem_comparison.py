@@ -1,0 +1,168 @@
+"""The continuum solver beside the DEM column collapses of the same grains.
+
+Each finished DEM collapse (``runs/collapse_dem/<run id>/``: ``params.json``, ``summary.json``,
+``timeseries.csv``, written by ``yade_scripts/column_collapse.py`` and read here as data) is run
+again in the continuum solver, as the same column of the same grains:
+
+* shape: the DEM column, L0 x H0, against the back wall (x = 0);
+* bulk density: phi0 rho_p, phi0 the DEM column's packing fraction at release (the DEM grains
+  carry no water mass: the bridges are forces, Eq. 23, not mass);
+* gravity: g, or g (1 - rho_w / rho_p) in a saturated run (the buoyancy of Eq. 22 on every grain
+  is a uniform reduction of the weight; the inertia is the grains');
+* bed: no slip (the DEM bed is a layer of fixed grains), a Navier slip length of
+  ``NO_SLIP_CELLS`` cell sizes; the right wall at the end of the DEM's bed;
+* law: the periodic cell's law (``results/rheology.json`` through ``file:``) at the run's
+  saturation: mu(I) with the cohesion c(S) of the pendular regime, no cohesion dry or saturated
+  (a saturated run takes the file's saturated row: above S_crit the law does not depend on S);
+  the inertia number with the grains' diameter and density;
+* mesh: ``CELLS_PER_HEIGHT`` cells over H0; run to the DEM run's last time.
+
+Fronts: the DEM's is the furthest grain tip of the deposit (``yade_scripts/collapse_measure.py``),
+the continuum's the largest x of the level set's zero contour; runout (L - L0) / L0 both.
+Cohesion number: c / (rho_bulk g H0) (the Co of Abramian, Staron & Lagree 2020, with the bulk
+density the column has).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from base.saturation import SATURATED, regime
+
+from . import cases
+from .geometry import Domain, rectangle_column
+from .rheology import parse_rheology
+from .solver import CollapseConfig
+
+NO_SLIP_CELLS = 2e-3    # Navier slip length of a no-slip bed, in cell sizes (1e-5 m at h = 5 mm,
+                        # tests/test_isph_arrest.py)
+CELLS_PER_HEIGHT = 20   # cells over the column height H0
+LAW_FILE = "results/rheology.json"
+
+
+class DemRunError(ValueError):
+    """A DEM run folder that cannot be compared (unfinished, or missing a file)."""
+
+
+@dataclass(frozen=True)
+class DemCollapse:
+    """What the comparison takes from one finished DEM collapse."""
+
+    run_id: str
+    aspect_ratio: float
+    saturation: float
+    column_length_m: float
+    column_height_m: float
+    packing_fraction: float
+    grain_diameter_m: float
+    grain_density_kg_m3: float
+    water_density_kg_m3: float
+    gravity_m_s2: float
+    bed_end_m: float
+    time_scale_s: float
+    final_time_s: float
+    runout: float
+    height_ratio: float
+    at_rest: bool
+
+    @classmethod
+    def read(cls, run_dir: Path) -> "DemCollapse":
+        files = {name: run_dir / name for name in ("params.json", "summary.json")}
+        missing = [str(path) for path in files.values() if not path.is_file()]
+        if missing:
+            raise DemRunError(f"{run_dir}: no {', '.join(missing)} (not a finished DEM collapse)")
+        params, summary = (json.loads(path.read_text()) for path in files.values())
+        material = params["material_values"]
+        return cls(run_id=summary["run_id"], aspect_ratio=float(summary["aspect_ratio"]),
+                   saturation=float(summary["saturation"]),
+                   column_length_m=float(summary["column_length_m"]),
+                   column_height_m=float(summary["column_height_m"]),
+                   packing_fraction=float(summary["packing_fraction"]),
+                   grain_diameter_m=2.0 * float(material["particle_radius_m"]),
+                   grain_density_kg_m3=float(material["particle_density_kg_m3"]),
+                   water_density_kg_m3=float(material["water_density_kg_m3"]),
+                   gravity_m_s2=float(material["gravity_m_s2"]),
+                   bed_end_m=float(params["bed_end_m"]), time_scale_s=float(summary["time_scale_s"]),
+                   final_time_s=_last_time(run_dir),
+                   runout=float(summary["runout"]), height_ratio=float(summary["height_ratio"]),
+                   at_rest=bool(summary["at_rest"]))
+
+    @property
+    def bulk_density(self) -> float:
+        return self.packing_fraction * self.grain_density_kg_m3
+
+    @property
+    def gravity(self) -> float:
+        """g net of buoyancy in a saturated run (Eq. 22), g otherwise."""
+        if regime(self.saturation) == SATURATED:
+            return self.gravity_m_s2 * (1.0 - self.water_density_kg_m3 / self.grain_density_kg_m3)
+        return self.gravity_m_s2
+
+
+def _last_time(run_dir: Path) -> float:
+    """Time of the DEM run's last output after release (s)."""
+    series = run_dir / "timeseries.csv"
+    if not series.is_file():
+        raise DemRunError(f"{run_dir}: no timeseries.csv")
+    last = series.read_text().strip().splitlines()
+    header = last[0].split(",")
+    return float(last[-1].split(",")[header.index("time_s")])
+
+
+def law_saturation(saturation: float, law_file: Path) -> float:
+    """The saturation at which to read the law file: the run's, or in the saturated regime the
+    file's saturated row (the law does not depend on S above S_crit)."""
+    if regime(saturation) != SATURATED:
+        return saturation
+    rows = [row["saturation"] for row in json.loads(Path(law_file).read_text())["cohesion_Pa"]
+            if regime(row["saturation"]) == SATURATED]
+    if not rows:
+        raise DemRunError(f"{law_file} has no saturated row for the saturated run")
+    return float(min(rows))
+
+
+def continuum_config(dem: DemCollapse, law_file: Path = Path(LAW_FILE),
+                     cells_per_height: int = CELLS_PER_HEIGHT) -> CollapseConfig:
+    """The DEM column as a continuum collapse (module docstring)."""
+    law = parse_rheology(f"file:{law_file}", dem.grain_diameter_m, dem.grain_density_kg_m3,
+                         law_saturation(dem.saturation, law_file))
+    cells_per_metre = cells_per_height / dem.column_height_m
+    shape = rectangle_column(dem.column_length_m, dem.column_height_m)
+    height = cases.default_domain(shape, cells_per_metre).height
+    outputs = tuple(float(t) for t in np.arange(0.0, dem.final_time_s + 1e-12, dem.time_scale_s))
+    return CollapseConfig(
+        domain=Domain(dem.bed_end_m, height), shape=shape, rheology=law,
+        granular_density=dem.bulk_density, gravity=dem.gravity,
+        slip_length=NO_SLIP_CELLS / cells_per_metre,
+        cells_per_metre=cells_per_metre, t_end=dem.final_time_s, output_times=outputs,
+        progress=False, extra={"case": f"dem:{dem.run_id}", "saturation": dem.saturation,
+                               "material": "DEM column of runs/collapse_dem"})
+
+
+def cohesion_number(config: CollapseConfig, height: float) -> float:
+    """c / (rho_bulk g H0): the cohesion over the column's weight per unit area."""
+    cohesion = config.rheology.coefficients[3] if config.rheology.kind == "cohesive-mu-i" else 0.0
+    return cohesion / (config.granular_density * config.gravity * height)
+
+
+def comparison_row(dem: DemCollapse, config: CollapseConfig, record: dict, max_height: float) -> dict:
+    """One row of results/collapse_dem_vs_continuum.csv."""
+    L0, H0 = dem.column_length_m, dem.column_height_m
+    runout = (record["final"].front - L0) / L0
+    return {"run_id": dem.run_id, "aspect_ratio": dem.aspect_ratio, "saturation": dem.saturation,
+            "column_length_m": L0, "column_height_m": H0, "packing_fraction": dem.packing_fraction,
+            "bulk_density_kg_m3": round(config.granular_density, 3),
+            "cohesion_Pa": config.rheology.coefficients[3] if config.rheology.kind == "cohesive-mu-i" else 0.0,
+            "cohesion_number": cohesion_number(config, H0),
+            "time_tau": dem.final_time_s / dem.time_scale_s, "dem_at_rest": dem.at_rest,
+            "dem_runout": dem.runout, "continuum_runout": runout,
+            "continuum_over_dem": runout / dem.runout if dem.runout else math.nan,
+            "dem_height_ratio": dem.height_ratio, "continuum_height_ratio": max_height / H0,
+            "continuum_area_change_percent": 100 * (record["final"].area / record["initial_area_m2"] - 1),
+            "continuum_stopped_by": record["stopped_by"],
+            "cells_per_metre": config.cells_per_metre,
+            "continuum_wall_time_s": round(record["wall_time_s"], 1)}
