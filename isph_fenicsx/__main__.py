@@ -82,6 +82,14 @@ def _positive(text: str) -> float:
     return value
 
 
+SLIP_HELP = (f"Navier slip length on the bed in m, > 0, or {cases.NO_SLIP!r}: a no-slip bed "
+             f"(a slip length of {cases.NO_SLIP_CELLS:g} cell sizes)")
+
+
+def _slip_length(text: str):
+    return cases.NO_SLIP if text == cases.NO_SLIP else finite_number(text)
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -148,8 +156,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--rheology", default="paper-dry",
                      help="paper-dry, paper-S10/S20/S30, paper-saturated, file:<path>, "
                           "mu-i:<mu_s>,<mu_2>,<I0>")
-    run.add_argument("--slip-length", type=finite_number, default=cases.SLIP_LENGTH, metavar="M",
-                     help="Navier slip length on the bed in m, > 0")
+    run.add_argument("--slip-length", type=_slip_length, default=cases.SLIP_LENGTH, metavar="M",
+                     help=SLIP_HELP)
     run.add_argument("--cells-per-metre", type=finite_number, default=FIG15_RESOLUTION, metavar="N",
                      help="mesh resolution in cells per metre (h = 1/N m), >= 20")
     run.add_argument("--t-end", type=finite_number, default=None, metavar="S",
@@ -181,8 +189,8 @@ def _parser() -> argparse.ArgumentParser:
         cmd.add_argument("--t-end", type=finite_number, default=t_end, metavar="S", help=what)
         cmd.add_argument("--tag", type=_name("--tag", allow_empty=True), default="",
                          help="suffix of the result files and run folders (e.g. _n150)")
-        cmd.add_argument("--slip-length", type=finite_number, default=cases.SLIP_LENGTH, metavar="M",
-                         help="Navier slip length on the bed in m, > 0")
+        cmd.add_argument("--slip-length", type=_slip_length, default=cases.SLIP_LENGTH, metavar="M",
+                         help=SLIP_HELP)
         _add_regularisation(cmd)
     sub.choices["sim-fig15"].add_argument(
         "--grain-diameter", type=_positive, default=None, metavar="M",

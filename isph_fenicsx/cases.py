@@ -21,6 +21,8 @@ from .rheology import Regularisation, bulk_density, parse_rheology
 from .solver import CollapseConfig, ConfigError
 
 SLIP_LENGTH = 0.016          # m, Section 4.2.1
+NO_SLIP = "no-slip"          # a slip length given as this word: a no-slip bed (bed_slip_length)
+NO_SLIP_CELLS = 2e-3         # the no-slip bed's Navier slip length, in cell sizes
 DOMAIN = Domain(0.8, 0.13)         # m, Fig. 15; a run stops if the front reaches the right wall
 FIG17_DOMAIN = Domain(1.6, 0.13)   # m, Fig. 17: the S >= S_crit material runs beyond 0.8 m
 FIG15_TIMES = (0.0, 0.09, 0.12, 0.19, 0.24)
@@ -30,6 +32,13 @@ TRAPEZOID = (0.20, 0.10, 0.10)      # base, crest, height (m): this project's ch
 FIG17_CASES = ("paper-dry", "paper-S10", "paper-S20", "paper-S30", "paper-saturated")
 FIG17_T_MAX = 1.0
 FIG17_STOP_SPEED = 5e-3             # m/s: the deposit is taken as at rest below this speed
+
+
+def bed_slip_length(slip_length, cells_per_metre: float):
+    """The Navier slip length (m) of the bed: ``slip_length`` itself, or for ``NO_SLIP`` a length
+    of ``NO_SLIP_CELLS`` cell sizes (1e-5 m at h = 5 mm), far below the cell: a no-slip bed,
+    whose contact line still moves (``solver.BedRowVelocity``; tests/test_isph_arrest.py)."""
+    return NO_SLIP_CELLS / cells_per_metre if slip_length == NO_SLIP else slip_length
 
 
 def fig15_config(cells_per_metre: float, t_end: float = FIG15_T_END, rheology: str = "paper-dry",
@@ -48,7 +57,8 @@ def fig15_config(cells_per_metre: float, t_end: float = FIG15_T_END, rheology: s
     return CollapseConfig(
         domain=DOMAIN, shape=rectangle_column(*COLUMN), rheology=law,
         granular_density=table4["unit_weight_N_m3"] / table4["gravity_m_s2"],
-        gravity=table4["gravity_m_s2"], slip_length=slip_length, cells_per_metre=cells_per_metre,
+        gravity=table4["gravity_m_s2"], slip_length=bed_slip_length(slip_length, cells_per_metre),
+        cells_per_metre=cells_per_metre,
         t_end=t_end, output_times=tuple(t for t in FIG15_TIMES if t <= t_end) + (t_end,),
         out_dir=out_dir, extra={"case": "fig15", "material": "table4_nguyen + nguyen2017_aluminium_rods"})
 
@@ -74,7 +84,8 @@ def fig17_config(case: str, cells_per_metre: float, t_max: float = FIG17_T_MAX,
     rho = bulk_density(sand.porosity, sand.particle_density_kg_m3, saturation, sand.water_density_kg_m3)
     return CollapseConfig(
         domain=FIG17_DOMAIN, shape=trapezoid_column(*TRAPEZOID), rheology=law, granular_density=rho,
-        gravity=sand.gravity_m_s2, slip_length=slip_length, cells_per_metre=cells_per_metre,
+        gravity=sand.gravity_m_s2, slip_length=bed_slip_length(slip_length, cells_per_metre),
+        cells_per_metre=cells_per_metre,
         t_end=t_max, output_times=(0.0,), stop_speed=FIG17_STOP_SPEED, out_dir=out_dir,
         extra={"case": case, "saturation": saturation, "material": "table1_sand"})
 
@@ -114,6 +125,7 @@ def shape_config(shape: Shape, rheology: str, material: str, saturation: float |
                        grains.water_density_kg_m3)
     return CollapseConfig(
         domain=domain or default_domain(shape, cells_per_metre), shape=shape, rheology=law, granular_density=rho,
-        gravity=grains.gravity_m_s2, slip_length=slip_length, cells_per_metre=cells_per_metre,
+        gravity=grains.gravity_m_s2, slip_length=bed_slip_length(slip_length, cells_per_metre),
+        cells_per_metre=cells_per_metre,
         t_end=t_end, output_times=(0.0,), stop_speed=stop_speed,
         extra={"case": shape.name, "saturation": saturation, "material": material})

@@ -9,8 +9,8 @@ again in the continuum solver, as the same column of the same grains:
   carry no water mass: the bridges are forces, Eq. 23, not mass);
 * gravity: g, or g (1 - rho_w / rho_p) in a saturated run (the buoyancy of Eq. 22 on every grain
   is a uniform reduction of the weight; the inertia is the grains');
-* bed: no slip (the DEM bed is a layer of fixed grains), a Navier slip length of
-  ``NO_SLIP_CELLS`` cell sizes; the right wall at the end of the DEM's bed;
+* bed: no slip (the DEM bed is a layer of fixed grains; ``cases.bed_slip_length``); the right
+  wall at the end of the DEM's bed;
 * law: the periodic cell's law (``results/rheology.json`` through ``file:``) at the run's
   saturation: mu(I) with the cohesion c(S) of the pendular regime, no cohesion dry or saturated
   (a saturated run takes the file's saturated row: above S_crit the law does not depend on S);
@@ -38,8 +38,6 @@ from .geometry import Domain, rectangle_column
 from .rheology import parse_rheology
 from .solver import CollapseConfig
 
-NO_SLIP_CELLS = 2e-3    # Navier slip length of a no-slip bed, in cell sizes (1e-5 m at h = 5 mm,
-                        # tests/test_isph_arrest.py)
 CELLS_PER_HEIGHT = 20   # cells over the column height H0
 LAW_FILE = "results/rheology.json"
 
@@ -137,7 +135,7 @@ def continuum_config(dem: DemCollapse, law_file: Path = Path(LAW_FILE),
     return CollapseConfig(
         domain=Domain(dem.bed_end_m, height), shape=shape, rheology=law,
         granular_density=dem.bulk_density, gravity=dem.gravity,
-        slip_length=NO_SLIP_CELLS / cells_per_metre,
+        slip_length=cases.bed_slip_length(cases.NO_SLIP, cells_per_metre),
         cells_per_metre=cells_per_metre, t_end=dem.final_time_s, output_times=outputs,
         progress=False, extra={"case": f"dem:{dem.run_id}", "saturation": dem.saturation,
                                "material": "DEM column of runs/collapse_dem"})

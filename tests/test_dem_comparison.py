@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from isph_fenicsx import dem_comparison as D
+from isph_fenicsx import cases, dem_comparison as D
 from isph_fenicsx.campaign import dem_comparison_cases
 from tests.conftest import ROOT
 
@@ -50,8 +50,8 @@ def test_a_wet_dem_column_becomes_the_same_cohesive_column(tmp_path, law_file):
     assert config.shape.toe == pytest.approx(L0) and config.shape.height == pytest.approx(H0)
     assert config.granular_density == pytest.approx(0.6 * 2660.0)   # phi0 rho_p, no water mass
     assert config.gravity == 9.81
-    assert config.slip_length * config.cells_per_metre == pytest.approx(D.NO_SLIP_CELLS)
-    assert D.NO_SLIP_CELLS < 1e-2  # a slip length far below the cell: no slip
+    assert config.slip_length * config.cells_per_metre == pytest.approx(cases.NO_SLIP_CELLS)
+    assert cases.NO_SLIP_CELLS < 1e-2  # a slip length far below the cell: no slip
     assert config.cells_per_metre * H0 == pytest.approx(D.CELLS_PER_HEIGHT)
     assert config.domain.length == 0.16 and config.t_end == pytest.approx(0.2)
     assert config.rheology.kind == "cohesive-mu-i"

@@ -112,3 +112,23 @@ def test_issue_column_runout_converges_under_mesh_refinement(issue_runs):
     coarse_change, fine_change = abs(runout[1] - runout[0]), abs(runout[2] - runout[1])
     assert fine_change < coarse_change, f"runouts {runout} m do not converge"
     assert fine_change < 0.05 * runout[2], f"runouts {runout} m: last change {fine_change:.4f} m"
+
+
+def test_the_no_slip_bed_option_is_the_tested_bed():
+    """``--slip-length no-slip`` (cases.NO_SLIP) is the bed of these tests: 1e-5 m at 200 cells/m."""
+    from isph_fenicsx import cases
+    config = cases.shape_config(rectangle_column(0.06, 0.03), LAW, "table1_sand", 0.0, 200.0, 0.6,
+                                slip_length=cases.NO_SLIP)
+    assert config.slip_length == pytest.approx(NO_SLIP)
+    assert cases.bed_slip_length(0.016, 200.0) == 0.016  # a number is a Navier slip length
+
+
+def test_a_bad_slip_length_is_one_line_and_exit_2(tmp_path):
+    import subprocess
+    from tests.conftest import ROOT
+    proc = subprocess.run(["/usr/bin/python3", "-m", "isph_fenicsx", "run", "--column", "0.06,0.03",
+                           "--slip-length", "noslip", "--runs-dir", str(tmp_path)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300,
+                          env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
+    assert proc.returncode == 2 and list(tmp_path.iterdir()) == []
+    assert len(proc.stderr.strip().splitlines()) == 1 and "noslip" in proc.stderr, proc.stderr
