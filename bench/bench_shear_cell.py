@@ -29,23 +29,31 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT)]
 
 
+def build_cell(folder: Path, reset: bool = True, **run_params):
+    """A cell built in YADE's current scene exactly as a run builds it (walls or the periodic
+    cell's preparation, loads, sampling engines), its tables in ``folder`` (imports YADE)."""
+    from base.run_params import RunParams
+    from yade_scripts.runner import CELL_TYPES  # imports YADE
+    from yade import O
+    params = RunParams(out_dir=str(folder), **run_params)
+    cell = CELL_TYPES[params.cell](params, Path(folder) / params.identifier())
+    cell.run_dir.mkdir(parents=True, exist_ok=True)  # the contact law wrote its tables there
+    if reset:
+        O.reset()
+    cell.build()
+    cell.apply_loads()
+    cell.activate()
+    return cell
+
+
 def measure(cell_type: str, case: int, n_z: int, n_grains: int, saturation: float, inertia: float,
             warmup: int, steps: int, verlet_dist: float | None = None,
             wet_law: str = "engines") -> dict:
     """One measurement in this process (imports YADE)."""
-    from base.run_params import RunParams
-    from yade_scripts.runner import CELL_TYPES  # imports YADE
     from yade import O, InsertionSortCollider
     with tempfile.TemporaryDirectory() as tmp:
-        params = RunParams(cell=cell_type, case=case, n_z=n_z, n_grains=n_grains,
-                           saturation=saturation, inertia_number=inertia, wet_law=wet_law,
-                           out_dir=tmp)
-        cell = CELL_TYPES[cell_type](params, Path(tmp) / params.identifier())
-        cell.run_dir.mkdir(parents=True, exist_ok=True)  # the contact law wrote its tables there
-        O.reset()
-        cell.build()
-        cell.apply_loads()
-        cell.activate()
+        build_cell(Path(tmp), cell=cell_type, case=case, n_z=n_z, n_grains=n_grains,
+                   saturation=saturation, inertia_number=inertia, wet_law=wet_law)
         collider = next(e for e in O.engines if isinstance(e, InsertionSortCollider))
         if verlet_dist is not None:
             collider.verletDist = verlet_dist
