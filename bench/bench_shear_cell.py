@@ -50,10 +50,10 @@ def measure(cell_type: str, case: int, n_z: int, n_grains: int, saturation: floa
             warmup: int, steps: int, verlet_dist: float | None = None,
             wet_law: str = "engines") -> dict:
     """One measurement in this process (imports YADE)."""
-    from yade import O, InsertionSortCollider
     with tempfile.TemporaryDirectory() as tmp:
         build_cell(Path(tmp), cell=cell_type, case=case, n_z=n_z, n_grains=n_grains,
                    saturation=saturation, inertia_number=inertia, wet_law=wet_law)
+        from yade import O, InsertionSortCollider  # on the path once build_cell imported YADE
         collider = next(e for e in O.engines if isinstance(e, InsertionSortCollider))
         if verlet_dist is not None:
             collider.verletDist = verlet_dist
