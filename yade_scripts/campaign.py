@@ -483,7 +483,10 @@ def start_client(args):
         return Client(args.scheduler), None
     if args.scheduler_file:
         return Client(scheduler_file=str(args.scheduler_file)), None
-    dask.config.set({"distributed.scheduler.worker-saturation": 1.0})
+    # the workers' statistical profiler costs each of them 3 % of a core while it waits on its
+    # YADE child (bench/bench_dask_idle.py, BENCHMARKS.md); nothing here reads its profiles
+    dask.config.set({"distributed.scheduler.worker-saturation": 1.0,
+                     "distributed.worker.profile.enabled": False})
     cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
                            dashboard_address=args.dashboard_address)
     return Client(cluster), cluster
