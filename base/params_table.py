@@ -1,6 +1,6 @@
 """What the parameters of a DEM run share, whatever it simulates: checking their types, reading
 them from a mapping or a yade-batch table, recording them, their run-id tags, their grain material
-and time step. Pure, no YADE.
+and time step, how their pendular law is computed. Pure, no YADE.
 
 ``TableParams`` is the base of the frozen dataclasses of parameters, the rheometer's
 (``base.run_params.RunParams``) and the column collapse's
@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ast
 import math
+import os
 from dataclasses import asdict, fields
 from functools import cached_property
 from pathlib import Path
@@ -20,6 +21,15 @@ from base.materials import GrainMaterial, MaterialError
 
 NOT_PHYSICS = ("max_wall_time_s", "out_dir", "run_id")
 """Parameters that do not change a run's result: where it is written and when it pauses."""
+WET_LAWS = ("engines", "plugin")
+"""How the pendular law is computed: YADE's Mindlin law plus its tabulated capillary engine
+(``capillary_law.yade_contact``), or the compiled ConstantBridge Law2 (``capillary_law/plugin``)."""
+PLUGIN_LIBRARY = "lib/x86_64-linux-gnu/yade-double/plugin/libConstantCapillary.so"
+"""Where ``capillary_law/plugin/build.sh`` puts the plugin under the ``YADE_PREFIX`` it lays out."""
+WET_LAW_HELP = ("how the pendular contact law is computed: engines (YADE's Mindlin law and its "
+                "tabulated capillary engine) or plugin (the compiled ConstantBridge Law2 of "
+                "capillary_law/plugin; needs YADE_PREFIX set as its build.sh says)")
+"""The ``wet_law`` parameter's description (the command lines' --help)."""
 
 
 class TableParams:
@@ -61,6 +71,16 @@ class TableParams:
         except MaterialError as err:
             raise self.error(f"material = {self.material!r}: {err}") from None
 
+    def check_wet_law(self) -> None:
+        """Raise naming ``wet_law`` if it is not one of WET_LAWS, or if it is the plugin and
+        ``YADE_PREFIX`` holds no PLUGIN_LIBRARY."""
+        if self.wet_law not in WET_LAWS:
+            self.bad("wet_law", f"must be one of {', '.join(WET_LAWS)}")
+        prefix = os.environ.get("YADE_PREFIX", "")
+        if self.wet_law == "plugin" and not (prefix and (Path(prefix) / PLUGIN_LIBRARY).is_file()):
+            self.bad("wet_law", f"needs YADE_PREFIX (now {prefix!r}) to be a prefix holding "
+                     f"{PLUGIN_LIBRARY} (build it with capillary_law/plugin/build.sh)")
+
     def make_ints(self, names: tuple[str, ...]) -> None:
         """Store the fields ``names`` (whole numbers, ``check_types``) as ints."""
         for name in names:
@@ -99,6 +119,10 @@ class TableParams:
         """The run-id tag ``_<file stem>`` of a material other than the default one, else ""."""
         default = self.defaults()["material"]
         return "" if self.material == default else f"_{Path(self.material).stem}"
+
+    def wet_law_tag(self) -> str:
+        """The run-id tag ``_<wet_law>`` of a wet law other than the default one, else ""."""
+        return "" if self.wet_law == self.defaults()["wet_law"] else f"_{self.wet_law}"
 
     def differences(self, recorded: dict) -> list[str]:
         """``name = recorded value (now value)`` for each parameter that changes the result and

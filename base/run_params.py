@@ -7,12 +7,11 @@ the table, the record, the run-id tags, the material and time step) is ``base.pa
 """
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 from base import dimensionless
-from base.params_table import TableParams
+from base.params_table import WET_LAW_HELP, TableParams
 from base.paper import PAPER_NORMAL_STRESS_PA
 
 from base.cell_geometry import TABLE2_CASES, CellGeometry
@@ -42,11 +41,6 @@ def window_steps(shear_rate: float, time_step: float) -> tuple[int, int]:
 
 CELLS = {"walls": ("lattice", "random"), "periodic": ("random", "lattice")}
 """Cell types and the initial packings each takes, its default first."""
-WET_LAWS = ("engines", "plugin")
-"""How the pendular law is computed: YADE's Mindlin law plus its tabulated capillary engine
-(``capillary_law.yade_contact``), or the compiled ConstantBridge Law2 (``capillary_law/plugin``)."""
-PLUGIN_LIBRARY = "lib/x86_64-linux-gnu/yade-double/plugin/libConstantCapillary.so"
-"""Where ``capillary_law/plugin/build.sh`` puts the plugin under the ``YADE_PREFIX`` it lays out."""
 
 
 class RunParamsError(ValueError):
@@ -120,12 +114,7 @@ class RunParams(TableParams):
                 bad("wall_speed_m_s", "a periodic cell has no wall: give inertia_number")
             if not 100 <= self.n_grains:
                 bad("n_grains", "must be >= 100")
-        if self.wet_law not in WET_LAWS:
-            bad("wet_law", f"must be one of {', '.join(WET_LAWS)}")
-        prefix = os.environ.get("YADE_PREFIX", "")
-        if self.wet_law == "plugin" and not (prefix and (Path(prefix) / PLUGIN_LIBRARY).is_file()):
-            bad("wet_law", f"needs YADE_PREFIX (now {prefix!r}) to be a prefix holding "
-                f"{PLUGIN_LIBRARY} (build it with capillary_law/plugin/build.sh)")
+        self.check_wet_law()
         if not isinstance(self.gravity, bool):
             bad("gravity", "must be True or False")
         self.check_material()
@@ -170,7 +159,7 @@ class RunParams(TableParams):
         tags = self.number_tags(NUMBER_TAGS)
         tags += "" if self.gravity else "_nogravity"
         tags += self.material_tag()
-        tags += "" if self.wet_law == DEFAULTS["wet_law"] else f"_{self.wet_law}"
+        tags += self.wet_law_tag()
         return (f"{self.cell}_{shape}_S{self.saturation:.3g}_"
                 f"sig{self.normal_stress_Pa:.4g}_{drive}_seed{self.seed}{tags}")
 
@@ -201,9 +190,7 @@ HELP = {
     "n_grains": "grains of the periodic cell (the wall cell counts them from case and n_z)",
     "packing": "initial packing: lattice (the walls' default, the paper's protocol) or random "
                "(the periodic cell's default; in the wall cell a cloud settled under the load)",
-    "wet_law": "how the pendular contact law is computed: engines (YADE's Mindlin law and its "
-               "tabulated capillary engine) or plugin (the compiled ConstantBridge Law2 of "
-               "capillary_law/plugin; needs YADE_PREFIX set as its build.sh says)",
+    "wet_law": WET_LAW_HELP,
     "out_dir": "folder of the run folders",
     "run_id": "run folder name (default: built from the parameters)",
 }

@@ -1,6 +1,6 @@
-"""The run option ``wet_law``: validated before any run and tagged in the run id; with the
-compiled ConstantBridge plugin (capillary_law/plugin) a wet periodic cell carries Rumpf's
-capillary stress, as with YADE's capillary engine (tests/test_periodic_cell.py)."""
+"""The run option ``wet_law`` (rheometer and column collapse): validated before any run and tagged
+in the run id; with the compiled ConstantBridge plugin (capillary_law/plugin) a wet periodic cell
+carries Rumpf's capillary stress, as with YADE's capillary engine (tests/test_periodic_cell.py)."""
 import math
 import os
 import subprocess
@@ -8,33 +8,41 @@ import subprocess
 import pandas as pd
 import pytest
 
-from base.run_params import PLUGIN_LIBRARY, RunParams, RunParamsError
+from base.params_table import PLUGIN_LIBRARY
+from base.run_params import RunParams
+from yade_scripts.collapse_params import CollapseParams
 from tests.conftest import ROOT
 
 WET = dict(cell="periodic", saturation=0.1, inertia_number=0.01)
 
 
-def test_wet_law_is_validated_and_tags_the_run_id(tmp_path, monkeypatch):
-    engines = RunParams(**WET)
+@pytest.mark.parametrize("params, values, committed_id", [
+    (RunParams, WET, "periodic_N1000_random_S0.1_sig1000_I0.01_seed1"),
+    (CollapseParams, dict(saturation=0.2, aspect_ratio=2.0), "a2_S0.2_L40d_W4d_seed1"),
+])
+def test_wet_law_is_validated_and_tags_the_run_id(params, values, committed_id, tmp_path,
+                                                  monkeypatch):
+    """The rheometer's runs and the column collapses take the same option."""
+    engines = params(**values)
     assert engines.wet_law == "engines"
-    assert engines.identifier() == "periodic_N1000_random_S0.1_sig1000_I0.01_seed1"  # as committed
-    with pytest.raises(RunParamsError, match="wet_law = 'tables': must be one of engines, plugin"):
-        RunParams(**WET, wet_law="tables")
+    assert engines.identifier() == committed_id  # as committed
+    with pytest.raises(params.error, match="wet_law = 'tables': must be one of engines, plugin"):
+        params(**values, wet_law="tables")
     monkeypatch.delenv("YADE_PREFIX", raising=False)
-    with pytest.raises(RunParamsError, match="wet_law = 'plugin': needs YADE_PREFIX"):
-        RunParams(**WET, wet_law="plugin")
+    with pytest.raises(params.error, match="wet_law = 'plugin': needs YADE_PREFIX"):
+        params(**values, wet_law="plugin")
     monkeypatch.setenv("YADE_PREFIX", str(tmp_path))  # a prefix without the library
-    with pytest.raises(RunParamsError, match="wet_law = 'plugin': needs YADE_PREFIX"):
-        RunParams(**WET, wet_law="plugin")
+    with pytest.raises(params.error, match="wet_law = 'plugin': needs YADE_PREFIX"):
+        params(**values, wet_law="plugin")
     library = tmp_path / PLUGIN_LIBRARY
     library.parent.mkdir(parents=True)
     library.touch()
-    plugin = RunParams(**WET, wet_law="plugin")
+    plugin = params(**values, wet_law="plugin")
     assert plugin.identifier() == engines.identifier() + "_plugin"
     assert plugin.differences(engines.to_dict()) == ["wet_law = 'engines' (now 'plugin')"]
     # a params.json written before the option existed describes an engines run
     before = {k: v for k, v in engines.to_dict().items() if k != "wet_law"}
-    assert RunParams.from_mapping(before) == engines
+    assert params.from_mapping(before) == engines
 
 
 def test_the_command_line_refuses_the_plugin_without_its_prefix(tmp_path):

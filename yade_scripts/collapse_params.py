@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from base.params_table import TableParams
+from base.params_table import WET_LAW_HELP, TableParams
 
 
 class CollapseParamsError(ValueError):
@@ -49,6 +49,7 @@ class CollapseParams(TableParams):
     dt_safety: float = 0.3
     max_time_tau: float = 25.0
     material: str = "table1_sand"
+    wet_law: str = "engines"
     max_wall_time_s: float = 0.0
     out_dir: str = "runs/collapse_dem"
     run_id: str = ""
@@ -81,6 +82,7 @@ class CollapseParams(TableParams):
         if self.max_wall_time_s < 0:
             bad("max_wall_time_s", "must be >= 0 (0: no limit)")
         self.check_material()
+        self.check_wet_law()
 
     @property
     def column_length_m(self) -> float:
@@ -115,7 +117,7 @@ class CollapseParams(TableParams):
         for each result-changing parameter off its default (``_dt0.5``, ``_tmax5``)."""
         if self.run_id:
             return self.run_id
-        tags = self.number_tags(NUMBER_TAGS) + self.material_tag()
+        tags = self.number_tags(NUMBER_TAGS) + self.material_tag() + self.wet_law_tag()
         return (f"a{self.aspect_ratio:g}_S{self.saturation:.3g}_L{self.column_length_d}d_"
                 f"W{self.width_d}d_seed{self.seed}{tags}")
 
@@ -139,6 +141,7 @@ HELP = {
     "max_time_tau": "the collapse stops at rest, or at this time after release at the latest, "
                     "in units of tau = sqrt(H0/g)",
     "material": "material file: a name in materials/ or a path to a .toml file",
+    "wet_law": WET_LAW_HELP,
     "max_wall_time_s": "pause with a checkpoint after this wall time (s; 0: no limit); the same "
                        "command resumes",
     "out_dir": "folder of the collapse run folders",

@@ -63,7 +63,7 @@ from base import run_folder
 from base.cli import DefaultsHelpFormatter, OneLineParser, finite_number, one_run_main
 from base.provenance import provenance
 from base.run_folder import CHECKPOINT, PARAMS, SUMMARY, RunFolderError, append_csv
-from capillary_law.yade_contact import contact_law
+from capillary_law.plugin.plugin_law import contact_law_of
 from yade_scripts import collapse_measure as measure
 from yade_scripts.collapse_folder import (DEPOSIT, FREE_SURFACE, SERIES, TABLE_DIR, VTK_DIR,
                                           check_record)
@@ -125,7 +125,7 @@ class ColumnCollapse:
     def __init__(self, params: CollapseParams, run_dir: Path):
         self.params, self.run_dir = params, run_dir
         m = self.material = params.grain_material
-        self.law = contact_law(m, params.saturation, run_dir / TABLE_DIR)
+        self.law = contact_law_of(params.wet_law)(m, params.saturation, run_dir / TABLE_DIR)
         self.R, self.d = m.particle_radius_m, m.particle_diameter_m
         self.L0, self.H0, self.W = params.column_length_m, params.column_height_m, params.width_m
         self.tau = params.time_scale_s

@@ -24,7 +24,7 @@ from yade import O, PyRunner, utils
 from base.run_folder import PROFILES, SERIES, append_csv
 from base.run_params import PREPARATION_CALL_STEPS, RunParams, window_steps
 from base.steady_state import mean_profile
-from capillary_law.yade_contact import contact_law
+from capillary_law.plugin.plugin_law import contact_law_of
 
 TABLE_DIR = "capillary_tables"
 
@@ -48,10 +48,8 @@ class RheometerCell:
         self.params = params
         self.run_dir = run_dir
         self.material = params.grain_material
-        law_of = contact_law
-        if params.wet_law == "plugin":  # the compiled Law2, loaded from YADE_PREFIX
-            from capillary_law.plugin.plugin_law import plugin_contact_law as law_of
-        self.law = law_of(self.material, params.saturation, run_dir / TABLE_DIR)
+        self.law = contact_law_of(params.wet_law)(self.material, params.saturation,
+                                                  run_dir / TABLE_DIR)
         self.time_step = params.time_step()
         self.shear_rate = self.nominal_shear_rate()
         self.sample_every, self.window_steps = window_steps(self.shear_rate, self.time_step)

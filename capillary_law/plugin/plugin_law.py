@@ -34,3 +34,9 @@ def plugin_contact_law(material, saturation, table_dir=None, gravity_direction=(
                                  ruptureDistance=law.water.rupture_distance_m, label="wet_law")])
         law.after_interactions = []
     return law
+
+
+def contact_law_of(wet_law: str):
+    """The builder of a run's contact law by its parameter ``wet_law``
+    (``base.params_table.WET_LAWS``): ``contact_law`` (YADE's engines) or ``plugin_contact_law``."""
+    return plugin_contact_law if wet_law == "plugin" else contact_law
