@@ -72,10 +72,14 @@ class TableParams:
             raise self.error(f"material = {self.material!r}: {err}") from None
 
     def check_wet_law(self) -> None:
-        """Raise naming ``wet_law`` if it is not one of WET_LAWS, or if it is the plugin and
-        ``YADE_PREFIX`` holds no PLUGIN_LIBRARY."""
+        """Raise naming ``wet_law`` if it is not one of WET_LAWS."""
         if self.wet_law not in WET_LAWS:
             self.bad("wet_law", f"must be one of {', '.join(WET_LAWS)}")
+
+    def check_runnable(self) -> None:
+        """Raise naming ``wet_law`` if it is the plugin and ``YADE_PREFIX`` holds no
+        PLUGIN_LIBRARY. Checked when a run starts, not when its parameters are read: the record
+        of a plugin run is read on a machine without the plugin."""
         prefix = os.environ.get("YADE_PREFIX", "")
         if self.wet_law == "plugin" and not (prefix and (Path(prefix) / PLUGIN_LIBRARY).is_file()):
             self.bad("wet_law", f"needs YADE_PREFIX (now {prefix!r}) to be a prefix holding "

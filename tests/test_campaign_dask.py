@@ -29,7 +29,8 @@ from tests.conftest import ROOT
 
 pytest.importorskip("distributed")
 PYTHON = "/usr/bin/python3"
-ENV = dict(os.environ, PYTHONPATH=str(ROOT), OMP_NUM_THREADS="1")
+ENV = dict({k: v for k, v in os.environ.items() if k != "YADE_PREFIX"}, PYTHONPATH=str(ROOT),
+           OMP_NUM_THREADS="1")  # no compiled wet law: the plugin's rows cannot run
 QUICK = "case inertia_number strain_limit min_strain"  # Table 2 case 1, dry: a few seconds a row
 
 
@@ -306,14 +307,18 @@ def test_a_locked_row_waits_and_runs_once_the_lock_is_freed(tmp_path):
     assert len(attempts(log)) == 1
 
 
-def test_a_bad_row_stops_the_campaign_before_anything_starts(tmp_path):
+@pytest.mark.parametrize("column, values, named", [
+    ("saturation", ("0.0", "1.5"), "1.5"),
+    ("wet_law", ("'engines'", "'plugin'"), "needs YADE_PREFIX"),  # ENV has none
+])
+def test_a_bad_row_stops_the_campaign_before_anything_starts(column, values, named, tmp_path):
     table = tmp_path / "bad.table"
-    table.write_text(f"description {QUICK} saturation\n"
-                     "ok 1 0.05 1.5 1.5 0.0\nwet 1 0.05 1.5 1.5 1.5\n")
+    table.write_text(f"description {QUICK} {column}\n"
+                     f"ok 1 0.05 1.5 1.5 {values[0]}\nbad 1 0.05 1.5 1.5 {values[1]}\n")
     proc = campaign(table, "--out-dir", tmp_path / "runs", cwd=tmp_path)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 2 and stdout == ""
-    assert stderr.strip().count("\n") == 0 and "line 3" in stderr and "1.5" in stderr, stderr
+    assert stderr.strip().count("\n") == 0 and "line 3" in stderr and named in stderr, stderr
     assert not (tmp_path / "runs").exists()
 
 

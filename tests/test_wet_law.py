@@ -29,15 +29,16 @@ def test_wet_law_is_validated_and_tags_the_run_id(params, values, committed_id, 
     with pytest.raises(params.error, match="wet_law = 'tables': must be one of engines, plugin"):
         params(**values, wet_law="tables")
     monkeypatch.delenv("YADE_PREFIX", raising=False)
+    plugin = params(**values, wet_law="plugin")  # a record of a plugin run reads anywhere
     with pytest.raises(params.error, match="wet_law = 'plugin': needs YADE_PREFIX"):
-        params(**values, wet_law="plugin")
+        plugin.check_runnable()  # but it runs only where the plugin is
     monkeypatch.setenv("YADE_PREFIX", str(tmp_path))  # a prefix without the library
     with pytest.raises(params.error, match="wet_law = 'plugin': needs YADE_PREFIX"):
-        params(**values, wet_law="plugin")
+        plugin.check_runnable()
     library = tmp_path / PLUGIN_LIBRARY
     library.parent.mkdir(parents=True)
     library.touch()
-    plugin = params(**values, wet_law="plugin")
+    plugin.check_runnable()
     assert plugin.identifier() == engines.identifier() + "_plugin"
     assert plugin.differences(engines.to_dict()) == ["wet_law = 'engines' (now 'plugin')"]
     # a params.json written before the option existed describes an engines run
@@ -45,15 +46,19 @@ def test_wet_law_is_validated_and_tags_the_run_id(params, values, committed_id, 
     assert params.from_mapping(before) == engines
 
 
-def test_the_command_line_refuses_the_plugin_without_its_prefix(tmp_path):
+@pytest.mark.parametrize("command", [
+    ["yade_scripts.shear_cell", "--cell", "periodic", "--inertia-number", "0.01"],
+    ["yade_scripts.column_collapse", "--aspect-ratio", "1", "--column-length-d", "6"],
+])
+def test_the_command_line_refuses_the_plugin_without_its_prefix(command, tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "YADE_PREFIX"}
-    proc = subprocess.run(["/usr/bin/python3", "-m", "yade_scripts.shear_cell", "--cell", "periodic",
-                           "--saturation", "0.1", "--inertia-number", "0.01", "--wet-law", "plugin",
-                           "--out-dir", str(tmp_path)], cwd=tmp_path,
+    proc = subprocess.run(["/usr/bin/python3", "-m", *command, "--saturation", "0.1", "--wet-law",
+                           "plugin", "--out-dir", str(tmp_path)], cwd=tmp_path,
                           env={**env, "PYTHONPATH": str(ROOT)}, capture_output=True, text=True,
                           timeout=120)
     assert proc.returncode == 2 and proc.stdout == "" and list(tmp_path.iterdir()) == []
-    assert proc.stderr.startswith("shear_cell: error: wet_law = 'plugin': needs YADE_PREFIX")
+    label = command[0].split(".")[1]
+    assert proc.stderr.startswith(f"{label}: error: wet_law = 'plugin': needs YADE_PREFIX")
     assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
 
 

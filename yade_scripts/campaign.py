@@ -287,6 +287,10 @@ def table_rows(table: Path, lines: str | None, out_dir: Path | None) -> tuple[li
     for (n, cols), p in zip(data, params):
         if wanted is not None and n not in wanted:
             continue
+        try:
+            p.check_runnable()  # here, before any row starts (a worker checks again)
+        except RunParamsError as err:
+            raise RunParamsError(f"table {table} line {n}: {err}") from None
         folder = Path(out_dir) if out_dir else Path(p.out_dir)
         p = replace(p, out_dir=str(folder.resolve()))
         description = cols[heading.index("description")] if described else p.identifier()

@@ -37,7 +37,9 @@ def run_in_folder(params: TableParams, run_locked: Callable[[TableParams, Path, 
     is done already.
 
     Raises ``RunFolderError`` before any simulation for a folder of another run
-    (``run_folder.check_folder_holds``)."""
+    (``run_folder.check_folder_holds``), and the parameters' error if this machine cannot run
+    them (``TableParams.check_runnable``)."""
+    params.check_runnable()
     run_dir = (Path(params.out_dir) / params.identifier()).resolve()
     run_folder.check_folder_holds(params, run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
