@@ -8,6 +8,8 @@ import sys
 from pathlib import Path
 from typing import Callable, Sized
 
+from base.run_folder import check_runnable_unless_done
+
 NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
 """A value such as -1e-3 (argparse's own pattern takes it for an option and says only
 "expected one argument"); the option's type then names the value."""
@@ -60,13 +62,20 @@ def one_run_main(label: str, errors: tuple[type[Exception], ...], table: Path | 
                  fold: bool) -> int:
     """The exit status of a command line of one run (``yade_scripts.shear_cell``,
     ``yade_scripts.column_collapse``): with a ``table`` (its --check-table), every row validated
-    by ``read_table`` and their count said; else ``start()``, the run. 0; or 2 after
+    by ``read_table``, each not done yet checked runnable here (``check_runnable_unless_done``),
+    and their count said; else ``start()``, the run. 0; or 2 after
     ``<label>: error: <message>`` on stderr for one of ``errors`` (a bad value, a folder of another
     run or a damaged one, raised before any simulation); with ``fold``, the message's white space
     folded into single spaces."""
     try:
         if table:
-            print(f"{table}: {len(read_table(table))} rows, all valid")
+            rows = read_table(table)
+            for params in rows.values() if isinstance(rows, dict) else rows:
+                try:
+                    check_runnable_unless_done(params)
+                except params.error as err:
+                    raise params.error(f"table {table}, run {params.identifier()}: {err}") from None
+            print(f"{table}: {len(rows)} rows, all valid")
         else:
             start()
     except errors as err:

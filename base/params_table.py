@@ -18,12 +18,15 @@ from pathlib import Path
 from typing import Iterator, NoReturn
 
 from base.materials import GrainMaterial, MaterialError
+from base.saturation import PENDULAR, regime
 
 NOT_PHYSICS = ("max_wall_time_s", "out_dir", "run_id")
 """Parameters that do not change a run's result: where it is written and when it pauses."""
 WET_LAWS = ("engines", "plugin")
 """How the pendular law is computed: YADE's Mindlin law plus its tabulated capillary engine
-(``capillary_law.yade_contact``), or the compiled ConstantBridge Law2 (``capillary_law/plugin``)."""
+(``capillary_law.yade_contact``; the default, the law of every run before the option), or the
+compiled ConstantBridge Law2 (``capillary_law/plugin``)."""
+DEFAULT_WET_LAW = WET_LAWS[0]
 PLUGIN_LIBRARY = "lib/x86_64-linux-gnu/yade-double/plugin/libConstantCapillary.so"
 """Where ``capillary_law/plugin/build.sh`` puts the plugin under the ``YADE_PREFIX`` it lays out."""
 WET_LAW_HELP = ("how the pendular contact law is computed: engines (YADE's Mindlin law and its "
@@ -72,9 +75,14 @@ class TableParams:
             raise self.error(f"material = {self.material!r}: {err}") from None
 
     def check_wet_law(self) -> None:
-        """Raise naming ``wet_law`` if it is not one of WET_LAWS."""
+        """Raise naming ``wet_law`` if it is not one of WET_LAWS, or if it is the plugin outside
+        the pendular regime (dry or saturated, the plugin's law is the engines' law: one run,
+        not two)."""
         if self.wet_law not in WET_LAWS:
             self.bad("wet_law", f"must be one of {', '.join(WET_LAWS)}")
+        if self.wet_law == "plugin" and regime(self.saturation) != PENDULAR:
+            self.bad("wet_law", f"the plugin computes the pendular law only; a "
+                     f"{regime(self.saturation)} run (saturation = {self.saturation!r}) takes engines")
 
     def check_runnable(self) -> None:
         """Raise naming ``wet_law`` if it is the plugin and ``YADE_PREFIX`` holds no
@@ -130,10 +138,17 @@ class TableParams:
 
     def differences(self, recorded: dict) -> list[str]:
         """``name = recorded value (now value)`` for each parameter that changes the result and
-        differs from ``recorded`` (a run folder's params.json); keys absent there are skipped."""
-        return [f"{f.name} = {recorded[f.name]!r} (now {getattr(self, f.name)!r})"
-                for f in fields(self) if f.name not in NOT_PHYSICS and f.name in recorded
-                and recorded[f.name] != getattr(self, f.name)]
+        differs from ``recorded`` (a run folder's params.json). A key absent there (a parameter
+        added since) takes the value the record's parameters give it now (its default, as the
+        record's run had it); a record no longer valid is compared on the keys it holds."""
+        names = {f.name for f in fields(self)}
+        try:
+            then = self.from_mapping({k: v for k, v in recorded.items() if k in names}).to_dict()
+        except ValueError:
+            then = {f.name: recorded[f.name] for f in fields(self) if f.name in recorded}
+        return [f"{f.name} = {then[f.name]!r} (now {getattr(self, f.name)!r})"
+                for f in fields(self) if f.name not in NOT_PHYSICS and f.name in then
+                and then[f.name] != getattr(self, f.name)]
 
     @classmethod
     def table_rows(cls, path: Path) -> Iterator[tuple[int, "TableParams"]]:

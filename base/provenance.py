@@ -8,6 +8,7 @@ untouched. A missing input stops a command with exit status 2 and one line namin
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 import json
 import os
 import platform
@@ -21,7 +22,11 @@ OUTPUT_DIRS = ("results", "figures", "runs")
 """What the code writes: changes there do not make the code that wrote them dirty."""
 
 
+@functools.cache
 def git_state() -> dict:
+    """The commit and dirtiness of the code this process runs: read once, at the first call (a
+    long run calls it as it starts, so that a commit made while it runs is not recorded as its
+    code)."""
     def git(*args):
         return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     commit = git("rev-parse", "HEAD") or "unknown"

@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 from base.materials import read_material_file
+from base.params_table import TableParams
 from base.run_params import DEFAULTS, RunParams, RunParamsError
 from base.steady_state import mean_profile, profile_nonlinearity, series_statistics
 
@@ -102,6 +103,18 @@ def run_params_of(recorded: dict, path: Path) -> RunParams:
         return RunParams.from_mapping({k: v for k, v in recorded.items() if k not in RUN_RECORD})
     except RunParamsError as err:
         raise RunFolderError(f"{path}: {err}") from None
+
+
+def folder_of(params: TableParams) -> Path:
+    """A run's folder, ``<out_dir>/<run id>``, absolute."""
+    return (Path(params.out_dir) / params.identifier()).resolve()
+
+
+def check_runnable_unless_done(params: TableParams) -> None:
+    """``params.check_runnable()`` for a run not done yet (no summary in its folder): a done run
+    is skipped wherever it is asked for, on any machine."""
+    if not (folder_of(params) / SUMMARY).exists():
+        params.check_runnable()
 
 
 def check_folder_holds(params: RunParams, run_dir: Path) -> None:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from base import dimensionless
-from base.params_table import WET_LAW_HELP, TableParams
+from base.params_table import DEFAULT_WET_LAW, WET_LAW_HELP, TableParams
 from base.paper import PAPER_NORMAL_STRESS_PA
 
 from base.cell_geometry import TABLE2_CASES, CellGeometry
@@ -70,7 +70,7 @@ class RunParams(TableParams):
     cell: str = "walls"
     n_grains: int = 1000
     packing: str = ""
-    wet_law: str = "engines"
+    wet_law: str = DEFAULT_WET_LAW
     out_dir: str = "runs"
     run_id: str = ""
 

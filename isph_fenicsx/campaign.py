@@ -123,7 +123,8 @@ def sim_fig17(cells_per_metre: float, t_max: float = cases.FIG17_T_MAX,
 
 
 DEM_RUNS = REPO / "runs" / "collapse_dem"
-DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "column_length_m", "crest_length_m",
+DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "dem_wet_law", "column_length_m",
+               "crest_length_m",
                "column_height_m", "grain_diameter_m",
                "packing_fraction", "bulk_density_kg_m3", "cohesion_Pa", "cohesion_number",
                "standing_face_height_low_m", "standing_face_height_high_m",
@@ -145,9 +146,14 @@ def dem_comparison_cases(dem_runs: Path = DEM_RUNS, law_file: Path = REPO / dem_
     if not folders:
         raise dem_comparison.DemRunError(f"no finished DEM collapse in {dem_runs} "
                                          "(make sim-collapse-dem)")
-    out = []
+    out, columns = [], {}
     for folder in folders:
         dem = dem_comparison.DemCollapse.read(folder)
+        if dem.column in columns:
+            raise dem_comparison.DemRunError(
+                f"{columns[dem.column]} and {folder.name} are runs of one column (their "
+                f"wet_law aside): keep one of them in {dem_runs}")
+        columns[dem.column] = folder.name
         config = dem_comparison.continuum_config(dem, law_file, cells_per_height)
         config.validate()
         out.append((folder, dem, config))

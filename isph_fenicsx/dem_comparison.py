@@ -44,6 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
+from base.params_table import DEFAULT_WET_LAW, NOT_PHYSICS
 from base.runout import COMMON_FRONT_THICKNESS_D
 from base.saturation import SATURATED, regime
 
@@ -81,6 +82,11 @@ class DemCollapse:
     runout: float
     height_ratio: float
     at_rest: bool
+    wet_law: str
+    """How the DEM computed its pendular law (``base.params_table.WET_LAWS``)."""
+    column: tuple
+    """The run's parameters but for how it computed its law and where it was written: two runs
+    of one column have the same."""
     initial_profile: tuple[np.ndarray, np.ndarray]
     """(x, h) of the coarse-grained free surface at release (m)."""
     final_profile: tuple[np.ndarray, np.ndarray]
@@ -107,7 +113,11 @@ class DemCollapse:
                    bed_end_m=float(params["bed_end_m"]), time_scale_s=float(summary["time_scale_s"]),
                    final_time_s=_last_time(run_dir),
                    runout=float(summary["runout"]), height_ratio=float(summary["height_ratio"]),
-                   at_rest=bool(summary["at_rest"]), **_profiles(run_dir))
+                   at_rest=bool(summary["at_rest"]),
+                   wet_law=params.get("wet_law", DEFAULT_WET_LAW),
+                   column=tuple(sorted((k, repr(v)) for k, v in params.items()
+                                       if k not in (*NOT_PHYSICS, "wet_law"))),
+                   **_profiles(run_dir))
 
     @property
     def bulk_density(self) -> float:
@@ -249,7 +259,7 @@ def comparison_row(dem: DemCollapse, config: CollapseConfig, record: dict, max_h
     L0, H0 = dem.column_length_m, dem.column_height_m
     runout = (record["final"].front - L0) / L0
     return {"run_id": dem.run_id, "aspect_ratio": dem.aspect_ratio, "saturation": dem.saturation,
-            "column_length_m": L0, "crest_length_m": dem.crest_length_m, "column_height_m": H0,
+            "dem_wet_law": dem.wet_law, "column_length_m": L0, "crest_length_m": dem.crest_length_m, "column_height_m": H0,
             "grain_diameter_m": dem.grain_diameter_m,
             "packing_fraction": dem.packing_fraction,
             "bulk_density_kg_m3": round(config.granular_density, 3),

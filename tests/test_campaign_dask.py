@@ -309,7 +309,7 @@ def test_a_locked_row_waits_and_runs_once_the_lock_is_freed(tmp_path):
 
 @pytest.mark.parametrize("column, values, named", [
     ("saturation", ("0.0", "1.5"), "1.5"),
-    ("wet_law", ("'engines'", "'plugin'"), "needs YADE_PREFIX"),  # ENV has none
+    ("saturation wet_law", ("0.0 'engines'", "0.1 'plugin'"), "needs YADE_PREFIX"),  # ENV has none
 ])
 def test_a_bad_row_stops_the_campaign_before_anything_starts(column, values, named, tmp_path):
     table = tmp_path / "bad.table"

@@ -26,11 +26,11 @@ LAW = {"schema_version": 2, "kind": "cohesive-mu-i", "grain_diameter_m": 1e-3,
                        {"saturation": 0.5, "cohesion_Pa": 0.0}]}
 
 
-def dem_run(folder, saturation=0.1, aspect_ratio=0.5, packing=0.6):
+def dem_run(folder, saturation=0.1, aspect_ratio=0.5, packing=0.6, **params):
     L0 = 0.04
     folder.mkdir(parents=True)
     (folder / "params.json").write_text(json.dumps(
-        {"saturation": saturation, "bed_end_m": 0.16, "material_values": MATERIAL}))
+        {"saturation": saturation, "bed_end_m": 0.16, "material_values": MATERIAL, **params}))
     (folder / "summary.json").write_text(json.dumps(
         {"run_id": folder.name, "saturation": saturation, "aspect_ratio": aspect_ratio,
          "column_length_m": L0, "column_height_m": aspect_ratio * L0, "packing_fraction": packing,
@@ -98,6 +98,19 @@ def test_an_unfinished_dem_run_is_refused(tmp_path, law_file):
     (finished / "free_surface.csv").unlink()
     with pytest.raises(D.DemRunError, match="no free_surface.csv"):
         D.DemCollapse.read(finished)
+
+
+def test_two_runs_of_one_column_are_refused_until_one_is_kept(tmp_path, law_file):
+    """The same column run with the engines and with the compiled law is one column: the
+    comparison does not count it twice (and says which folders to choose from)."""
+    dem_run(tmp_path / "runs" / "a1_S0.2", saturation=0.2, run_id="")
+    dem_run(tmp_path / "runs" / "a1_S0.2_plugin", saturation=0.2, wet_law="plugin",
+            run_id="", out_dir="elsewhere")
+    with pytest.raises(D.DemRunError, match="a1_S0.2 and a1_S0.2_plugin are runs of one column"):
+        dem_comparison_cases(tmp_path / "runs", law_file)
+    dem_run(tmp_path / "other" / "a1_S0.2_plugin", saturation=0.2, wet_law="plugin")
+    (only,) = dem_comparison_cases(tmp_path / "other", law_file)
+    assert only[1].wet_law == "plugin"
 
 
 def test_the_command_line_names_an_empty_dem_folder_in_one_line(tmp_path):

@@ -10,7 +10,8 @@ import pytest
 
 from base.params_table import PLUGIN_LIBRARY
 from base.run_params import RunParams
-from yade_scripts.collapse_params import CollapseParams
+from base.run_folder import SUMMARY, check_runnable_unless_done, folder_of
+from yade_scripts.collapse_params import CollapseParams, CollapseParamsError
 from tests.conftest import ROOT
 
 WET = dict(cell="periodic", saturation=0.1, inertia_number=0.01)
@@ -44,6 +45,39 @@ def test_wet_law_is_validated_and_tags_the_run_id(params, values, committed_id, 
     # a params.json written before the option existed describes an engines run
     before = {k: v for k, v in engines.to_dict().items() if k != "wet_law"}
     assert params.from_mapping(before) == engines
+
+
+def test_a_plugin_run_is_refused_where_it_cannot_run_unless_it_is_done(tmp_path, monkeypatch):
+    """A done plugin run is skipped on any machine (a table holding it runs its other rows);
+    one not done stops before anything is written; the plugin serves the pendular law only."""
+    monkeypatch.delenv("YADE_PREFIX", raising=False)
+    plugin = CollapseParams(saturation=0.2, wet_law="plugin", out_dir=str(tmp_path))
+    with pytest.raises(CollapseParamsError, match="wet_law = 'plugin': needs YADE_PREFIX"):
+        check_runnable_unless_done(plugin)
+    assert list(tmp_path.iterdir()) == []
+    done = folder_of(plugin)
+    done.mkdir()
+    (done / SUMMARY).write_text("{}\n")
+    check_runnable_unless_done(plugin)  # done: no error
+    for dry_or_saturated in (0.0, 1.0):
+        with pytest.raises(CollapseParamsError, match="the plugin computes the pendular law only"):
+            CollapseParams(saturation=dry_or_saturated, wet_law="plugin")
+
+
+def test_a_table_with_a_plugin_row_not_done_is_refused_before_any_row_runs(tmp_path, monkeypatch,
+                                                                            capsys):
+    from yade_scripts import column_collapse  # imports YADE
+    monkeypatch.delenv("YADE_PREFIX", raising=False)
+    table = tmp_path / "wet.table"
+    table.write_text(f"description saturation wet_law out_dir\n"
+                     f"engines 0.2 'engines' '{tmp_path}'\nplugin 0.2 'plugin' '{tmp_path}'\n")
+    assert column_collapse.main(["--check-table", str(table)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "run a0.5_S0.2_L40d_W4d_seed1_plugin: wet_law = 'plugin'" in err[0]
+    done = tmp_path / "a0.5_S0.2_L40d_W4d_seed1_plugin"
+    done.mkdir()
+    (done / SUMMARY).write_text("{}\n")
+    assert column_collapse.main(["--check-table", str(table)]) == 0
 
 
 @pytest.mark.parametrize("command", [

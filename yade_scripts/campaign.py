@@ -5,8 +5,10 @@
     make batch TABLE=yade_scripts/tables/<name>.table [LINES=5-8] [JOBS=2]
         [SCHEDULER=tcp://host:8786 | SCHEDULER_FILE=sched.json]
 
-Every row of the table is validated first (``base.run_params.read_table``): a bad row stops the
-command with one line naming it and exit status 2, and nothing starts. A row whose run folder
+Every row of the table is validated first (``base.run_params.read_table``), and each selected row
+not done yet checked runnable on this machine (``base.run_folder.check_runnable_unless_done``: the
+compiled wet law present): a bad row stops the command with one line naming it and exit status 2,
+and nothing starts. A row whose run folder
 holds a ``summary.json`` is done and skipped. Each other row is one Dask task; rows with equal
 parameters share one run folder and are one task. The task runs the row in a process of its own,
 ``python -m yade_scripts.shear_cell --<param> <value> ...`` (YADE has one scene per process),
@@ -70,6 +72,7 @@ from pathlib import Path
 from statistics import median
 
 from base.cli import OneLineParser
+from base.run_folder import check_runnable_unless_done
 from base.run_params import DEFAULTS, RunParams, RunParamsError, read_table
 from base.saturation import S_CRIT
 
@@ -287,12 +290,12 @@ def table_rows(table: Path, lines: str | None, out_dir: Path | None) -> tuple[li
     for (n, cols), p in zip(data, params):
         if wanted is not None and n not in wanted:
             continue
-        try:
-            p.check_runnable()  # here, before any row starts (a worker checks again)
-        except RunParamsError as err:
-            raise RunParamsError(f"table {table} line {n}: {err}") from None
         folder = Path(out_dir) if out_dir else Path(p.out_dir)
         p = replace(p, out_dir=str(folder.resolve()))
+        try:
+            check_runnable_unless_done(p)  # here, before any row starts (a worker checks again)
+        except RunParamsError as err:
+            raise RunParamsError(f"table {table} line {n}: {err}") from None
         description = cols[heading.index("description")] if described else p.identifier()
         row = Row(p, n, description)
         if row.run_dir in rows:

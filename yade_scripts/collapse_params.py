@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from base.params_table import WET_LAW_HELP, TableParams
+from base.params_table import DEFAULT_WET_LAW, WET_LAW_HELP, TableParams
 
 
 class CollapseParamsError(ValueError):
@@ -49,7 +49,7 @@ class CollapseParams(TableParams):
     dt_safety: float = 0.3
     max_time_tau: float = 25.0
     material: str = "table1_sand"
-    wet_law: str = "engines"
+    wet_law: str = DEFAULT_WET_LAW
     max_wall_time_s: float = 0.0
     out_dir: str = "runs/collapse_dem"
     run_id: str = ""

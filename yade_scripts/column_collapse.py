@@ -21,8 +21,10 @@ The scene, x along the flow, y up, z across (periodic over the thickness W):
 - the contact law of the saturation (``capillary_law.yade_contact``): Hertz-Mindlin with Coulomb
   friction and restitution (Eqs 13-20); pendular, the constant capillary force F_cap of a bridge
   formed at contact, acting up to the rupture distance (Eqs 21, 23); saturated, the buoyancy
-  V_p rho_w g of every grain (Eq. 22). The law acts from the first step: a wet column forms its
-  bridges while it is deposited and while it rests behind the gate.
+  V_p rho_w g of every grain (Eq. 22); the pendular law from YADE's engines or, with
+  ``wet_law = 'plugin'``, from the compiled Law2 of ``capillary_law/plugin`` (the same forces).
+  The law acts from the first step: a wet column forms its bridges while it is deposited and
+  while it rests behind the gate.
 
 Phases (``O.tags['phase']``), run in chunks of tau / ``OUTPUTS_PER_TAU`` (tau = sqrt(H0/g)):
 
@@ -389,7 +391,8 @@ def _ratio(a, b):
 # --- the run: folder, lock, checkpoint -----------------------------------------------------------
 def run(params: CollapseParams, quiet: bool = False) -> dict:
     """Run (or resume, or skip if done or held by another process) one collapse; return its
-    summary. Raises ``RunFolderError`` before any simulation for a folder of another run."""
+    summary. Raises ``RunFolderError`` before any simulation for a folder of another run, and
+    ``CollapseParamsError`` for a run not done that cannot run here (``run_in_folder``)."""
     return run_in_folder(params, _run_locked, quiet)
 
 

@@ -19,7 +19,9 @@ from yade import O
 
 from base import run_folder
 from base.params_table import TableParams
+from base.provenance import git_state
 from base.run_folder import CHECKPOINT, SUMMARY, RunFolderError
+from capillary_law.plugin.plugin_law import LAW2, plugin_available
 from capillary_law.yade_contact import working_directory
 
 
@@ -37,11 +39,12 @@ def run_in_folder(params: TableParams, run_locked: Callable[[TableParams, Path, 
     is done already.
 
     Raises ``RunFolderError`` before any simulation for a folder of another run
-    (``run_folder.check_folder_holds``), and the parameters' error if this machine cannot run
-    them (``TableParams.check_runnable``)."""
-    params.check_runnable()
-    run_dir = (Path(params.out_dir) / params.identifier()).resolve()
+    (``run_folder.check_folder_holds``), and the parameters' error if a run not done yet cannot
+    run here (``check_runnable``)."""
+    run_dir = run_folder.folder_of(params)
     run_folder.check_folder_holds(params, run_dir)
+    check_runnable(params)
+    git_state()  # the code of this session, as its summary's provenance will record it
     run_dir.mkdir(parents=True, exist_ok=True)
     with run_folder.run_lock(run_dir) as owned:
         if not owned:
@@ -51,6 +54,19 @@ def run_in_folder(params: TableParams, run_locked: Callable[[TableParams, Path, 
             say(quiet, f"{run_dir}: done already, skipped")
             return run_folder.read_json(run_dir / SUMMARY)
         return run_locked(params, run_dir, quiet)
+
+
+def check_runnable(params: TableParams) -> None:
+    """Raise the parameters' error, naming ``wet_law``, for a run not done yet that this machine
+    cannot run: the plugin's library not under ``YADE_PREFIX`` (``TableParams.check_runnable``)
+    or there but not loaded by this YADE (a build for another YADE)."""
+    if (run_folder.folder_of(params) / SUMMARY).exists():
+        return  # done: skipped
+    params.check_runnable()
+    if params.wet_law == "plugin" and not plugin_available():
+        params.bad("wet_law", f"YADE did not load {LAW2} from YADE_PREFIX = "
+                   f"{os.environ.get('YADE_PREFIX')!r} (built for another YADE? rebuild it with "
+                   "capillary_law/plugin/build.sh)")
 
 
 def save_checkpoint(run_dir: Path) -> None:

@@ -37,7 +37,7 @@ def run(params: RunParams, quiet: bool = False) -> dict:
     """Run (or resume, or skip if done or held by another process) one run; return its summary.
 
     Raises ``RunFolderError`` (before any simulation) for a folder of another run or a damaged
-    one."""
+    one, and ``RunParamsError`` for a run not done that cannot run here (``run_in_folder``)."""
     return run_in_folder(params, _run_locked, quiet)
 
 
