@@ -37,7 +37,8 @@ the closure; the record says how far off the law is at the points left out.
 
 Each form is ranked by how well it predicts a normal stress left out of its fit
 (``cross_validate``: fit on the other stresses, rms of ln(predicted / measured) tau/sigma at the
-left-out one), on the law's domain and on every point (the ``domain`` column of the CV file).
+left-out one, over the points every form predicts: a per-S form predicts no saturation seen at
+one stress only), on the law's domain and on every point (the ``domain`` column of the CV file).
 Writes ``results/saturation_law_points.csv``, ``saturation_law_fits.csv``,
 ``saturation_law_cv.csv``, ``saturation_law_stress_split.csv`` (``stress_split``),
 ``table3_wall_free.csv`` (``table3_wall_free``), ``saturation_law_wet_increment.csv`` (the wet
@@ -244,27 +245,52 @@ def predict(form: Form, fits: dict, points: pd.DataFrame) -> np.ndarray:
     return out.to_numpy()
 
 
-def cross_validate(form: Form, points: pd.DataFrame) -> pd.DataFrame:
-    """Per left-out normal stress: points predicted and the rms of ln(predicted / measured)."""
-    rows = []
+def left_out_predictions(form: Form, points: pd.DataFrame) -> pd.Series:
+    """tau/sigma the form predicts at each point from its fit on the other normal stresses (NaN
+    where it predicts none: a saturation it has no fit for)."""
+    out = pd.Series(np.nan, index=points.index)
     for sigma in sorted(points.normal_stress_Pa.unique()):
         train, test = points[points.normal_stress_Pa != sigma], points[points.normal_stress_Pa == sigma]
-        predicted = predict(form, fit_form(form, train), test)
-        ok = np.isfinite(predicted) & (predicted > 0)
-        log_error = np.log(predicted[ok] / test.friction_coefficient.to_numpy()[ok])
-        rows.append({"form": form.name, "left_out_stress_Pa": sigma, "points": int(ok.sum()),
-                     "points_not_predicted": int((~ok).sum()),
-                     "rms_log_error": float(np.sqrt(np.mean(log_error ** 2))) if ok.any()
-                     else math.nan})
+        out[test.index] = predict(form, fit_form(form, train), test)
+    return out
+
+
+def cross_validate(forms, points: pd.DataFrame) -> pd.DataFrame:
+    """Per form and left-out normal stress: the points predicted and the rms of
+    ln(predicted / measured), over the points it predicts and over the points every form of
+    ``forms`` predicts (``common_``: the same points for all, the ranking's measure)."""
+    predicted = {form.name: left_out_predictions(form, points) for form in forms}
+    common = np.logical_and.reduce([(p > 0).to_numpy() for p in predicted.values()])
+    rows = []
+    for name, prediction in predicted.items():
+        log_error = np.log(prediction / points.friction_coefficient).to_numpy()
+        for sigma in sorted(points.normal_stress_Pa.unique()):
+            at = (points.normal_stress_Pa == sigma).to_numpy()
+            ok, shared = at & np.isfinite(log_error), at & common
+            rows.append({"form": name, "left_out_stress_Pa": sigma, "points": int(ok.sum()),
+                         "points_not_predicted": int((at & ~ok).sum()),
+                         "rms_log_error": _rms(log_error[ok]),
+                         "common_points": int(shared.sum()),
+                         "common_rms_log_error": _rms(log_error[shared])})
     return pd.DataFrame(rows)
 
 
+def _rms(values: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(values ** 2))) if len(values) else math.nan
+
+
 def ranking(cv: pd.DataFrame) -> pd.DataFrame:
-    """The forms, best first, by the rms log error over every left-out point."""
-    pooled = cv.assign(sq=cv.rms_log_error ** 2 * cv.points).groupby("form").agg(
-        points=("points", "sum"), not_predicted=("points_not_predicted", "sum"), sq=("sq", "sum"))
+    """The forms, best first, by the rms log error over the left-out points every form predicts
+    (``common_``); beside it each form's rms over all the points it predicts."""
+    pooled = cv.assign(sq=cv.rms_log_error.fillna(0.0) ** 2 * cv.points,
+                       common_sq=cv.common_rms_log_error.fillna(0.0) ** 2 * cv.common_points)
+    pooled = pooled.groupby("form").agg(
+        points=("points", "sum"), not_predicted=("points_not_predicted", "sum"), sq=("sq", "sum"),
+        common_points=("common_points", "sum"), common_sq=("common_sq", "sum"))
     pooled["out_of_sample_rms_log_error"] = np.sqrt(pooled.sq / pooled.points)
-    return pooled.drop(columns="sq").sort_values("out_of_sample_rms_log_error").reset_index()
+    pooled["common_out_of_sample_rms_log_error"] = np.sqrt(pooled.common_sq / pooled.common_points)
+    return (pooled.drop(columns=["sq", "common_sq"])
+            .sort_values("common_out_of_sample_rms_log_error").reset_index())
 
 
 def fits_table(points: pd.DataFrame) -> pd.DataFrame:
@@ -560,9 +586,8 @@ def main(argv=None) -> int:
     cv = None
     stresses = domain.normal_stress_Pa.value_counts()
     if (stresses >= MIN_POINTS_PER_STRESS).sum() >= 2:
-        cv = pd.concat([cross_validate(form, data).assign(domain=name) for name, data in
-                        ((DOMAIN_NAME, domain), ("all points", points)) for form in FORMS],
-                       ignore_index=True)
+        cv = pd.concat([cross_validate(FORMS, data).assign(domain=name) for name, data in
+                        ((DOMAIN_NAME, domain), ("all points", points))], ignore_index=True)
         write_with_provenance(cv, RESULTS / "saturation_law_cv.csv",
                               {"source": "results/saturation_law_points.csv"})
         for name, group in cv.groupby("domain", sort=False):

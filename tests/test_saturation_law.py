@@ -37,11 +37,23 @@ def test_a_fit_recovers_known_coefficients_with_the_stated_coverage(form):
 
 def test_cross_validation_prefers_the_law_the_data_came_from():
     points = synthetic_points(np.random.default_rng(2), noise=0.02)
-    cv = pd.concat([law.cross_validate(form, points) for form in law.FORMS])
-    ranked = law.ranking(cv)
+    ranked = law.ranking(law.cross_validate(law.FORMS, points))
     assert ranked.form.iloc[0] == "rumpf_cohesion"
-    worst = ranked.set_index("form").out_of_sample_rms_log_error
+    worst = ranked.set_index("form").common_out_of_sample_rms_log_error
     assert worst["mu_i"] > 3 * worst["rumpf_cohesion"]  # a cohesion seen as friction fails elsewhere
+
+
+def test_the_forms_are_ranked_on_the_points_all_of_them_predict():
+    """A saturation run at one normal stress only is predicted by the one-law forms, not by the
+    per-S ones: the ranking compares every form on the same points."""
+    points = synthetic_points(np.random.default_rng(5), noise=0.02)
+    lone = points[points.saturation > 0].iloc[[0]].assign(saturation=0.15)
+    points = pd.concat([points, lone], ignore_index=True)
+    cv = law.cross_validate(law.FORMS, points)
+    ranked = law.ranking(cv).set_index("form")
+    assert ranked.loc["cohesive", "not_predicted"] == 1 and ranked.loc["rumpf_cohesion", "not_predicted"] == 0
+    assert (ranked.common_points == len(points) - 1).all()
+    assert ranked.loc["rumpf_cohesion", "points"] == len(points)
 
 
 def test_a_cohesive_fit_needs_two_normal_stresses():
@@ -168,7 +180,7 @@ def test_the_record_of_the_law_rests_on_its_domain_and_ranks_on_it_alone():
     points = synthetic_points(np.random.default_rng(8), noise=1e-3)
     points["capillary_force_N"] = np.where(points.saturation > 0, 3e-4, 0.0)
     domain = law.law_domain(points)
-    cv = law.cross_validate(law.LAW, domain).assign(domain=law.DOMAIN_NAME)
+    cv = law.cross_validate([law.LAW], domain).assign(domain=law.DOMAIN_NAME)
     record = law.law_record(domain, _Closure(), cv, points.drop(domain.index))
     assert record["validity"]["reduced_pressure"][0] >= law.MOHR_COULOMB_REDUCED_PRESSURE
     assert record["outside_domain"]["points"] == len(points) - len(domain) > 0
