@@ -18,8 +18,9 @@ from pathlib import Path
 from typing import NoReturn
 
 ROOT = Path(__file__).resolve().parent.parent
-OUTPUT_DIRS = ("results", "figures", "runs")
-"""What the code writes: changes there do not make the code that wrote them dirty."""
+OUTPUTS = ("results", "figures", "runs", "REPORT.md", "REPORT.html")
+"""What the code writes (folders and the report, ``make report``): changes there do not make the
+code that wrote them dirty."""
 
 
 @functools.cache
@@ -31,7 +32,7 @@ def git_state() -> dict:
         return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     commit = git("rev-parse", "HEAD") or "unknown"
     # untracked code counts (it may have made the result); outputs do not
-    dirty = bool(git("status", "--porcelain", "--", ".", *(f":!{d}" for d in OUTPUT_DIRS)))
+    dirty = bool(git("status", "--porcelain", "--", ".", *(f":!{d}" for d in OUTPUTS)))
     return {"git_commit": commit, "git_dirty": dirty}
 
 
