@@ -6,8 +6,9 @@ import math
 import re
 import sys
 from pathlib import Path
-from typing import Callable, Sized
+from typing import Callable
 
+from base.params_table import TableParams
 from base.run_folder import check_runnable_unless_done
 
 NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
@@ -58,23 +59,22 @@ def finite_number(text: str) -> float:
 
 
 def one_run_main(label: str, errors: tuple[type[Exception], ...], table: Path | None,
-                 read_table: Callable[[Path], Sized], start: Callable[[], object],
-                 fold: bool) -> int:
+                 params: type[TableParams], start: Callable[[], object], fold: bool) -> int:
     """The exit status of a command line of one run (``yade_scripts.shear_cell``,
     ``yade_scripts.column_collapse``): with a ``table`` (its --check-table), every row validated
-    by ``read_table``, each not done yet checked runnable here (``check_runnable_unless_done``),
-    and their count said; else ``start()``, the run. 0; or 2 after
+    as ``params`` (``TableParams.table_rows``), each not done yet checked runnable here
+    (``check_runnable_unless_done``), and their count said; else ``start()``, the run. 0; or 2 after
     ``<label>: error: <message>`` on stderr for one of ``errors`` (a bad value, a folder of another
     run or a damaged one, raised before any simulation); with ``fold``, the message's white space
     folded into single spaces."""
     try:
         if table:
-            rows = read_table(table)
-            for params in rows.values() if isinstance(rows, dict) else rows:
+            rows = list(params.table_rows(table))
+            for n, row in rows:
                 try:
-                    check_runnable_unless_done(params)
+                    check_runnable_unless_done(row)
                 except params.error as err:
-                    raise params.error(f"table {table}, run {params.identifier()}: {err}") from None
+                    raise params.error(f"table {table} line {n}: {err}") from None
             print(f"{table}: {len(rows)} rows, all valid")
         else:
             start()

@@ -134,7 +134,7 @@ class TableParams:
 
     def wet_law_tag(self) -> str:
         """The run-id tag ``_<wet_law>`` of a wet law other than the default one, else ""."""
-        return "" if self.wet_law == self.defaults()["wet_law"] else f"_{self.wet_law}"
+        return "" if self.wet_law == DEFAULT_WET_LAW else f"_{self.wet_law}"
 
     def differences(self, recorded: dict) -> list[str]:
         """``name = recorded value (now value)`` for each parameter that changes the result and

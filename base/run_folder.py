@@ -110,10 +110,15 @@ def folder_of(params: TableParams) -> Path:
     return (Path(params.out_dir) / params.identifier()).resolve()
 
 
+def is_done(params: TableParams) -> bool:
+    """The run has finished: its folder holds its summary."""
+    return (folder_of(params) / SUMMARY).exists()
+
+
 def check_runnable_unless_done(params: TableParams) -> None:
-    """``params.check_runnable()`` for a run not done yet (no summary in its folder): a done run
-    is skipped wherever it is asked for, on any machine."""
-    if not (folder_of(params) / SUMMARY).exists():
+    """``params.check_runnable()`` for a run not done yet: a done run is skipped wherever it is
+    asked for, on any machine."""
+    if not is_done(params):
         params.check_runnable()
 
 

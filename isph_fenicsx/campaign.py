@@ -124,8 +124,7 @@ def sim_fig17(cells_per_metre: float, t_max: float = cases.FIG17_T_MAX,
 
 DEM_RUNS = REPO / "runs" / "collapse_dem"
 DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "dem_wet_law", "column_length_m",
-               "crest_length_m",
-               "column_height_m", "grain_diameter_m",
+               "crest_length_m", "column_height_m", "grain_diameter_m",
                "packing_fraction", "bulk_density_kg_m3", "cohesion_Pa", "cohesion_number",
                "standing_face_height_low_m", "standing_face_height_high_m",
                "time_tau", "dem_at_rest", "dem_runout", "continuum_runout", "continuum_over_dem",

@@ -259,7 +259,8 @@ def comparison_row(dem: DemCollapse, config: CollapseConfig, record: dict, max_h
     L0, H0 = dem.column_length_m, dem.column_height_m
     runout = (record["final"].front - L0) / L0
     return {"run_id": dem.run_id, "aspect_ratio": dem.aspect_ratio, "saturation": dem.saturation,
-            "dem_wet_law": dem.wet_law, "column_length_m": L0, "crest_length_m": dem.crest_length_m, "column_height_m": H0,
+            "dem_wet_law": dem.wet_law, "column_length_m": L0,
+            "crest_length_m": dem.crest_length_m, "column_height_m": H0,
             "grain_diameter_m": dem.grain_diameter_m,
             "packing_fraction": dem.packing_fraction,
             "bulk_density_kg_m3": round(config.granular_density, 3),

@@ -29,7 +29,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from base.dimensionless import reduced_pressure
 from base.materials import MATERIALS_DIR, GrainMaterial, MaterialError, read_material_file
 from base.paper import PAPER_NORMAL_STRESS_PA
 from base.provenance import ROOT, require, stop, write_text_with_provenance, write_with_provenance
@@ -39,7 +38,7 @@ from postprocess.cohesion_closure import CohesionClosure, cohesion_curve
 from postprocess.collect import load_summaries, select
 from postprocess.fits import friction_law
 from postprocess.saturation_law import (CAMPAIGN, FORMS, SCHEMA_VERSION, campaign_dt_safety,
-                                        fit_form)
+                                        fit_form, reduced_pressure_range)
 
 DRY_INERTIA = (0.01, 0.03, 0.1, 0.3)
 WET_CHECKS = ((0.1, 0.01), (0.1, 0.1), (0.2, 0.01), (0.2, 0.1))
@@ -79,17 +78,6 @@ def material_runs(runs_dir: Path, label: str) -> pd.DataFrame:
     return runs.assign(error=runs.friction_coefficient_stderr)
 
 
-def wet_reduced_pressure(runs: pd.DataFrame, material: GrainMaterial) -> list[float] | None:
-    """The range of P* = sigma d^2 / F_cap (``base.dimensionless``) over the material's wet rows,
-    where its law is checked (None without one)."""
-    wet = runs[runs.capillary_force_N > 0]
-    if wet.empty:
-        return None
-    reduced = reduced_pressure(wet.capillary_force_N, wet.normal_stress_Pa,
-                               material.particle_diameter_m)
-    return [float(reduced.min()), float(reduced.max())]
-
-
 def material_law(material_file: Path, runs: pd.DataFrame, campaign: dict) -> tuple[dict, pd.DataFrame]:
     """(rheology.json record, law check) of the material of ``material_file`` from its finished
     preset rows and the campaign's law ``campaign`` (results/rheology.json)."""
@@ -124,7 +112,7 @@ def material_law(material_file: Path, runs: pd.DataFrame, campaign: dict) -> tup
                                         float(dry.inertia_number.max())],
                      "normal_stress_Pa": [PAPER_NORMAL_STRESS_PA, PAPER_NORMAL_STRESS_PA],
                      "saturation": [0.0, float(max(LAW_SATURATIONS))],
-                     "reduced_pressure": wet_reduced_pressure(runs, material)},
+                     "reduced_pressure": reduced_pressure_range(runs, material.particle_diameter_m)},
         "fit_domain": "mu(I): the material's dry rows; k: "
                       + campaign.get("fit_domain", "the campaign's points"),
         "checked": "the wet rows of the preset table: law_check.csv",

@@ -335,6 +335,15 @@ def points_reduced_pressure(points: pd.DataFrame) -> pd.Series:
     return reduced_pressure(points.capillary_force_N, points.normal_stress_Pa, d)
 
 
+def reduced_pressure_range(points: pd.DataFrame, diameter_m: float) -> list[float] | None:
+    """[min, max] of P* = sigma d^2 / F_cap over the points with bridges (None without one)."""
+    wet = points[points.capillary_force_N > 0]
+    if wet.empty:
+        return None
+    reduced = reduced_pressure(wet.capillary_force_N, wet.normal_stress_Pa, diameter_m)
+    return [float(reduced.min()), float(reduced.max())]
+
+
 def law_domain(points: pd.DataFrame) -> pd.DataFrame:
     """The points the law is fitted on: those without bridges (dry or saturated) and the
     pendular ones at P* >= ``MOHR_COULOMB_REDUCED_PRESSURE``."""
@@ -349,9 +358,9 @@ def validity(points: pd.DataFrame) -> dict:
     kept = points[points.normal_stress_Pa.isin(counts[counts >= MIN_POINTS_PER_STRESS].index)]
     domain = {name: [float(kept[name].min()), float(kept[name].max())]
               for name in ("inertia_number", "normal_stress_Pa", "saturation")}
-    wet = points_reduced_pressure(kept[kept.capillary_force_N > 0])
-    if not wet.empty:
-        domain["reduced_pressure"] = [float(wet.min()), float(wet.max())]
+    wet = reduced_pressure_range(kept, GrainMaterial.load(CAMPAIGN["material"]).particle_diameter_m)
+    if wet is not None:
+        domain["reduced_pressure"] = wet
     return domain
 
 
@@ -402,7 +411,7 @@ def _outside_error(fits: dict, outside: pd.DataFrame | None) -> dict:
     if outside is None or outside.empty:
         return {"points": 0, "rms_log_error": None, "mean_log_error": None}
     log_error = np.log(predict(LAW, fits, outside) / outside.friction_coefficient.to_numpy())
-    return {"points": len(outside), "rms_log_error": float(np.sqrt(np.mean(log_error ** 2))),
+    return {"points": len(outside), "rms_log_error": _rms(log_error),
             "mean_log_error": float(np.mean(log_error))}
 
 

@@ -73,7 +73,7 @@ def test_a_table_with_a_plugin_row_not_done_is_refused_before_any_row_runs(tmp_p
                      f"engines 0.2 'engines' '{tmp_path}'\nplugin 0.2 'plugin' '{tmp_path}'\n")
     assert column_collapse.main(["--check-table", str(table)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "run a0.5_S0.2_L40d_W4d_seed1_plugin: wet_law = 'plugin'" in err[0]
+    assert len(err) == 1 and "wet.table line 3: wet_law = 'plugin'" in err[0]
     done = tmp_path / "a0.5_S0.2_L40d_W4d_seed1_plugin"
     done.mkdir()
     (done / SUMMARY).write_text("{}\n")

@@ -72,7 +72,7 @@ from pathlib import Path
 from statistics import median
 
 from base.cli import OneLineParser
-from base.run_folder import check_runnable_unless_done
+from base import run_folder
 from base.run_params import DEFAULTS, RunParams, RunParamsError, read_table
 from base.saturation import S_CRIT
 
@@ -235,7 +235,7 @@ class Row:
 
     def __init__(self, params: RunParams, line: int, description: str):
         self.params, self.lines, self.descriptions = params, [line], [description]
-        self.run_dir = Path(params.out_dir) / params.identifier()
+        self.run_dir = run_folder.folder_of(params)
 
     @property
     def run_id(self) -> str:
@@ -246,7 +246,7 @@ class Row:
         return ", ".join(f"line {n} ({d})" for n, d in zip(self.lines, self.descriptions))
 
     def done(self) -> bool:
-        return (self.run_dir / "summary.json").exists()
+        return run_folder.is_done(self.params)
 
     def cost_key(self) -> tuple:
         p = self.params
@@ -293,7 +293,7 @@ def table_rows(table: Path, lines: str | None, out_dir: Path | None) -> tuple[li
         folder = Path(out_dir) if out_dir else Path(p.out_dir)
         p = replace(p, out_dir=str(folder.resolve()))
         try:
-            check_runnable_unless_done(p)  # here, before any row starts (a worker checks again)
+            run_folder.check_runnable_unless_done(p)  # here, before any row starts (a worker checks again)
         except RunParamsError as err:
             raise RunParamsError(f"table {table} line {n}: {err}") from None
         description = cols[heading.index("description")] if described else p.identifier()

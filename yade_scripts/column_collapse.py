@@ -495,7 +495,7 @@ def main(argv=None) -> int:
         run(params, quiet=quiet)
 
     return one_run_main("column_collapse", (CollapseParamsError, RunFolderError), table,
-                        read_table, start, fold=True)
+                        CollapseParams, start, fold=True)
 
 
 if __name__ == "__main__":

@@ -60,7 +60,7 @@ def check_runnable(params: TableParams) -> None:
     """Raise the parameters' error, naming ``wet_law``, for a run not done yet that this machine
     cannot run: the plugin's library not under ``YADE_PREFIX`` (``TableParams.check_runnable``)
     or there but not loaded by this YADE (a build for another YADE)."""
-    if (run_folder.folder_of(params) / SUMMARY).exists():
+    if run_folder.is_done(params):
         return  # done: skipped
     params.check_runnable()
     if params.wet_law == "plugin" and not plugin_available():

@@ -70,7 +70,7 @@ def main(argv=None) -> int:
             params = RunParams.from_mapping(batch_row_values(args))
         runner.run(params, quiet=quiet)
 
-    return one_run_main("shear_cell", (RunParamsError, RunFolderError), table, read_table, start,
+    return one_run_main("shear_cell", (RunParamsError, RunFolderError), table, RunParams, start,
                         fold=False)
 
 
