@@ -212,9 +212,10 @@ def _parser() -> argparse.ArgumentParser:
                      help="folder of the DEM collapse run folders")
     dem.add_argument("--law-file", type=Path, default=Path(dem_comparison.LAW_FILE),
                      help="the rheology file of the law (schema 2, kind cohesive-mu-i)")
-    dem.add_argument("--cells-per-height", type=_positive_int,
-                     default=dem_comparison.CELLS_PER_HEIGHT, metavar="N",
-                     help="mesh cells over the column height H0")
+    dem.add_argument("--cells-per-height", type=_positive_int, default=None, metavar="N",
+                     help="mesh cells over the column height H0 (default: at least "
+                          f"{dem_comparison.MIN_CELLS_PER_HEIGHT}, cells no larger than "
+                          f"{dem_comparison.MAX_CELL_DIAMETERS} grain diameters)")
     command("plot-dem-comparison", "the DEM comparison figure from the committed results",
             "Figure from results/collapse_dem_vs_continuum*.csv and collapse_runout_law.csv; "
             "runs no simulation.")

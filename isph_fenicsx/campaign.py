@@ -138,9 +138,10 @@ DEM_PROFILE_COLUMNS = ["run_id", "source", "time_tau", "x_m", "h_m"]
 
 
 def dem_comparison_cases(dem_runs: Path = DEM_RUNS, law_file: Path = REPO / dem_comparison.LAW_FILE,
-                         cells_per_height: int = dem_comparison.CELLS_PER_HEIGHT) -> list[tuple]:
+                         cells_per_height: int | None = None) -> list[tuple]:
     """(folder, DemCollapse, CollapseConfig) of every finished DEM collapse under ``dem_runs``,
-    each configuration validated; nothing runs."""
+    each configuration validated (the comparison's mesh, or ``cells_per_height`` cells over H0);
+    nothing runs."""
     folders = sorted(path.parent for path in Path(dem_runs).glob("*/summary.json"))
     if not folders:
         raise dem_comparison.DemRunError(f"no finished DEM collapse in {dem_runs} "

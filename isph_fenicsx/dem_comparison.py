@@ -17,7 +17,10 @@ again in the continuum solver, as the same column of the same grains:
   saturation: mu(I) with the cohesion c(S) of the pendular regime, no cohesion dry or saturated
   (a saturated run takes the file's saturated row: above S_crit the law does not depend on S);
   the inertia number with the grains' diameter and density;
-* mesh: ``CELLS_PER_HEIGHT`` cells over H0; run to the DEM run's last time.
+* mesh (``mesh_cells_per_metre``): at least ``MIN_CELLS_PER_HEIGHT`` cells over H0 and cells
+  no larger than the thickest common-front thickness below (2 d), so that the thickness at
+  which both fronts are read is resolved at every aspect ratio (a = 0.5, L0 = 40 d: 20 cells of
+  1 d over H0; a = 1: 20 of 2 d; a = 2: 40 of 2 d); run to the DEM run's last time.
 
 Fronts, two definitions, runout (L - L0) / L0 with each:
 
@@ -30,8 +33,8 @@ Fronts, two definitions, runout (L - L0) / L0 with each:
   coarse-grained thickness at the final output (``free_surface.csv``: the grain volume of each
   2 d bin over phi0 W dx, the height it fills at the column's packing fraction), the
   continuum's the height of its zero contour (the material fills it at phi0). A tail one or
-  two grains thick, which the grains resolve and cells of about a grain (20 over H0 of a
-  40 d x 20 d column) do not, then counts in neither.
+  two grains thick, which the grains resolve and cells of one or two grains do not, then
+  counts in neither.
 Cohesion number: c / (rho_bulk g H0) (the Co of Abramian, Staron & Lagree 2020, with the bulk
 density the column has).
 """
@@ -53,7 +56,8 @@ from .geometry import Domain, Shape, rectangle_column, trapezoid_column
 from .rheology import parse_rheology
 from .solver import CollapseConfig, surface_height
 
-CELLS_PER_HEIGHT = 20   # cells over the column height H0
+MIN_CELLS_PER_HEIGHT = 20   # cells over the column height H0, at least
+MAX_CELL_DIAMETERS = max(COMMON_FRONT_THICKNESS_D)   # the largest cell, in grain diameters
 LAW_FILE = "results/rheology.json"
 
 
@@ -189,12 +193,21 @@ def law_saturation(saturation: float, law_file: Path) -> float:
     return float(min(rows))
 
 
+def mesh_cells_per_metre(dem: DemCollapse, cells_per_height: int | None = None) -> float:
+    """The comparison's mesh (module docstring), or ``cells_per_height`` cells over H0."""
+    if cells_per_height is not None:
+        return cells_per_height / dem.column_height_m
+    return max(MIN_CELLS_PER_HEIGHT / dem.column_height_m,
+               1.0 / (MAX_CELL_DIAMETERS * dem.grain_diameter_m))
+
+
 def continuum_config(dem: DemCollapse, law_file: Path = Path(LAW_FILE),
-                     cells_per_height: int = CELLS_PER_HEIGHT) -> CollapseConfig:
-    """The DEM column as a continuum collapse (module docstring)."""
+                     cells_per_height: int | None = None) -> CollapseConfig:
+    """The DEM column as a continuum collapse (module docstring); ``cells_per_height`` cells
+    over H0 in place of the comparison's mesh."""
     law = parse_rheology(f"file:{law_file}", dem.grain_diameter_m, dem.grain_density_kg_m3,
                          law_saturation(dem.saturation, law_file))
-    cells_per_metre = cells_per_height / dem.column_height_m
+    cells_per_metre = mesh_cells_per_metre(dem, cells_per_height)
     L0, H0 = dem.column_length_m, dem.column_height_m
     shape = (rectangle_column(L0, H0) if dem.crest_length_m == L0
              else trapezoid_column(L0, dem.crest_length_m, H0))

@@ -58,11 +58,27 @@ def test_a_wet_dem_column_becomes_the_same_cohesive_column(tmp_path, law_file):
     assert config.gravity == 9.81
     assert config.slip_length * config.cells_per_metre == pytest.approx(cases.NO_SLIP_CELLS)
     assert cases.NO_SLIP_CELLS < 1e-2  # a slip length far below the cell: no slip
-    assert config.cells_per_metre * H0 == pytest.approx(D.CELLS_PER_HEIGHT)
+    assert config.cells_per_metre * H0 == pytest.approx(D.MIN_CELLS_PER_HEIGHT)  # cells of 1 d
     assert config.domain.length == 0.16 and config.t_end == pytest.approx(0.2)
     assert config.rheology.kind == "cohesive-mu-i"
     assert config.rheology.coefficients == pytest.approx((0.37, 0.7, 0.3, 250.0))  # c(0.2) linear
     assert D.cohesion_number(config, H0) == pytest.approx(250.0 / (0.6 * 2660.0 * 9.81 * H0))
+
+
+@pytest.mark.parametrize("aspect_ratio, cells_over_height, cell_diameters",
+                         [(0.5, 20, 1.0), (1.0, 20, 2.0), (2.0, 40, 2.0), (4.0, 80, 2.0)])
+def test_the_mesh_resolves_the_common_fronts_at_every_aspect_ratio(
+        tmp_path, law_file, aspect_ratio, cells_over_height, cell_diameters):
+    """At least 20 cells over H0, and no cell thicker than the thickest common-front
+    thickness (2 d): a taller column of the same grains gets more cells, not coarser ones."""
+    dem = D.DemCollapse.read(dem_run(tmp_path / "run", saturation=0.0, aspect_ratio=aspect_ratio))
+    config = D.continuum_config(dem, law_file)
+    d = dem.grain_diameter_m
+    assert config.cells_per_metre * dem.column_height_m == pytest.approx(cells_over_height)
+    assert 1.0 / (config.cells_per_metre * d) == pytest.approx(cell_diameters)
+    assert 1.0 / (config.cells_per_metre * d) <= max(COMMON_FRONT_THICKNESS_D)
+    override = D.continuum_config(dem, law_file, cells_per_height=30)
+    assert override.cells_per_metre * dem.column_height_m == pytest.approx(30)
 
 
 def test_a_dem_trapezoid_becomes_the_same_trapezoid(tmp_path, law_file):
