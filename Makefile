@@ -222,7 +222,8 @@ COLLAPSE_DEM_TABLE = yade_scripts/collapse/collapse_dem.table
 ##        (a = 0.5, 1, 2 x dry, S = 10, 20, 30 %, saturated; L0 = 40 d) with yade-batch, JOBS at
 ##        a time, into runs/collapse_dem/<run id>/ (logs in runs/collapse_dem/logs/); rows done
 ##        are skipped, interrupted rows resume; a day or more (a dry a = 0.5 row: about 40 min
-##        of one core, an a = 2 row eight times that)
+##        of one core, an a = 2 row eight times that); the pendular rows take the compiled
+##        wet law: build it and export YADE_PREFIX first (capillary_law/plugin/README.md)
 sim-collapse-dem:
 	$(PYTHON) -m yade_scripts.column_collapse --check-table $(COLLAPSE_DEM_TABLE)
 	mkdir -p runs/collapse_dem/logs
