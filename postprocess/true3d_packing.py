@@ -7,7 +7,10 @@ the wall-free cell's friction at the same I and above random close packing (``RC
 monodisperse spheres): a specimen ordered by its lattice start, sliding on it? Each run is read
 against the wall-free cell's dry point at the same sigma and I (``results/saturation_law_points.
 csv``, seed scatter in its error): ``below_wall_free`` when tau/sigma is lower by more than two
-combined errors, ``ordered`` when the packing fraction exceeds ``RCP``.
+combined errors, ``ordered`` when the packing fraction exceeds ``RCP``. The runs that finished
+since the wall cell records it also carry the specimen's bond-orientational order at the end
+(``base.bond_order``: the fraction of crystal-like grains, global Q6), the direct reading of
+"crystallised"; the others show none (NaN).
 
     /usr/bin/python3 -m postprocess.true3d_packing [--runs runs]
 
@@ -33,8 +36,8 @@ TABLE = ROOT / "yade_scripts" / "tables" / "true3d_packing.table"
 RCP = 0.64
 """Random close packing of monodisperse spheres: a denser specimen is (partly) ordered."""
 COLUMNS = ["run_id", "friction_coefficient", "friction_coefficient_stderr",
-           "packing_fraction", "coordination_number", "profile_nonlinearity", "converged",
-           "strain", "cpu_time_s"]
+           "packing_fraction", "coordination_number", "crystal_fraction",
+           "global_bond_order_Q6", "profile_nonlinearity", "converged", "strain", "cpu_time_s"]
 
 
 def table_runs(table: Path = TABLE) -> dict[str, RunParams]:
@@ -54,14 +57,20 @@ def verdicts(runs: pd.DataFrame, wall_free: pd.Series) -> pd.DataFrame:
                        below_wall_free=gap < -2 * error, ordered=runs.packing_fraction > RCP)
 
 
+def _measured(value: float, spec: str) -> str:
+    return "not recorded" if pd.isna(value) else format(value, spec)
+
+
 def markdown(frame: pd.DataFrame, missing: list[str]) -> str:
     """Each start's runs and, when both starts have run, which state the lattice start selects."""
     lines = ["# The true 3D wall cell (n_z = 5, dry, I = 0.01, 1 kPa): lattice against disordered "
              "start", "", "| start | seed | tau/sigma | wall-free tau/sigma | packing fraction | "
-             f"coordination | below wall-free | ordered (phi > {RCP:g}) |", "|---|---|---|---|---|---|---|---|"]
+             f"coordination | crystal-like grains | global Q6 | below wall-free | ordered (phi > "
+             f"{RCP:g}) |", "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r.packing} | {r.seed} | {r.friction_coefficient:.3f} +- "
               f"{r.friction_coefficient_stderr:.3f} | {r.wall_free_friction:.3f} +- "
               f"{r.wall_free_error:.3f} | {r.packing_fraction:.3f} | {r.coordination_number:.2f} "
+              f"| {_measured(r.crystal_fraction, '.0%')} | {_measured(r.global_bond_order_Q6, '.3f')} "
               f"| {'yes' if r.below_wall_free else 'no'} | {'yes' if r.ordered else 'no'} |"
               for r in frame.itertuples()]
     starts = dict(tuple(frame.groupby("packing")))
@@ -101,7 +110,7 @@ def main(argv=None) -> int:
     if wall_free.empty:
         stop("true3d_packing: results/saturation_law_points.csv has no dry point at "
              f"sigma = {point.normal_stress_Pa:g} Pa, I = {point.inertia_number:g} (make rheology)")
-    start = done[COLUMNS].assign(packing=[wanted[r].packing for r in done.run_id],
+    start = done.reindex(columns=COLUMNS).assign(packing=[wanted[r].packing for r in done.run_id],
                                  seed=[wanted[r].seed for r in done.run_id])
     frame = verdicts(start.sort_values(["packing", "seed"]).reset_index(drop=True),
                      wall_free.iloc[0])

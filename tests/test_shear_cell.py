@@ -157,3 +157,24 @@ def test_a_random_wall_specimen_settles_disordered_under_the_load(tmp_path):
     series = pd.read_csv(tmp_path / p.identifier() / "timeseries.csv")
     assert series.strain.iloc[0] == pytest.approx(0.05, rel=0.15)
     assert s["packing"] == "random" and s["n_particles"] == cell.geometry.n_particles
+
+
+def test_the_specimen_order_tells_the_lattice_start(tmp_path):
+    """The paper's lattice start is a simple cubic crystal of one orientation: global Q6 at the
+    crystal's 0.354 (a little off for the layers on the walls), six neighbours a grain at most,
+    so none crystal-like by ten Wolde's seven solid bonds; a cell one grain across records no
+    order (its periodic width is below two neighbour distances)."""
+    from yade import O
+    from yade_scripts.wall_cell import WallCell
+    p = RunParams(**{**QUICK, "n_z": 3}, out_dir=str(tmp_path))
+    cell = WallCell(p, tmp_path)
+    O.reset()
+    cell.build()
+    order = cell.specimen_order()
+    assert 5.0 < order["neighbours_per_grain"] <= 6.0
+    assert order["global_bond_order_Q6"] == pytest.approx(2 ** 0.5 / 4, abs=0.03)
+    assert order["crystal_fraction"] == 0.0
+    flat = WallCell(RunParams(**QUICK, out_dir=str(tmp_path)), tmp_path)
+    O.reset()
+    flat.build()
+    assert flat.specimen_order() == {}

@@ -1,6 +1,8 @@
 """The true-3D packing question (postprocess.true3d_packing): a run is read as ordered above
 random close packing and as below the wall-free friction by more than two combined errors; the
 verdict names the selected state only when the starts separate."""
+import math
+
 import pandas as pd
 
 from postprocess import true3d_packing as T
@@ -9,9 +11,13 @@ WALL_FREE = pd.Series({"friction_coefficient": 0.367, "error": 0.005})
 
 
 def runs(*rows):
+    """Rows of (run id, start, seed, tau/sigma, its error, packing, coordination[, crystal-like
+    fraction, global Q6]): a run recorded before the bond order has none."""
     return pd.DataFrame([dict(zip(("run_id", "packing", "seed", "friction_coefficient",
                                    "friction_coefficient_stderr", "packing_fraction",
-                                   "coordination_number"), r)) for r in rows])
+                                   "coordination_number", "crystal_fraction",
+                                   "global_bond_order_Q6"), (*r, math.nan, math.nan)[:9]))
+                         for r in rows])
 
 
 def test_an_ordered_slow_lattice_and_a_disordered_bulk_flow():
@@ -42,3 +48,11 @@ def test_the_question_s_runs_are_the_table_and_the_committed_seed_1_lattice_run(
     assert len(wanted) == 5
     assert "walls_case2_nz5_S0_sig1000_I0.01_seed1" in wanted
     assert {p.packing for p in wanted.values()} == {"lattice", "random"}
+
+
+def test_the_bond_order_is_shown_where_the_run_recorded_it():
+    frame = T.verdicts(runs(("a", "lattice", 1, 0.331, 0.007, 0.661, 4.7),
+                            ("b", "lattice", 3, 0.335, 0.006, 0.655, 4.8, 0.784, 0.389)),
+                       WALL_FREE)
+    text = T.markdown(frame, [])
+    assert "| 78% | 0.389 |" in text and "| not recorded | not recorded |" in text

@@ -11,7 +11,10 @@ protocol). With ``packing = 'random'`` the specimen is disordered instead: a see
 x speed and free along y under its load, with YADE's numerical damping ``PREPARATION_DAMPING``,
 until the grains are in equilibrium and the wall at rest (``settle``); the damping is then
 switched off and the shear starts from the same velocity profile. Stresses are the forces of the grains on the walls over L_x L_z; gamma_dot = V / L_y with
-the nominal L_y = n_y d.
+the nominal L_y = n_y d. At the run's end the summary takes the specimen's bond-orientational order
+(``base.bond_order``: local q6, global Q6, the fraction of crystal-like grains), which tells a
+crystallised specimen from a disordered one; a cell under 3 grains across (n_z = 1, 2) has too
+few neighbours across its periodic width for it and records none.
 """
 from __future__ import annotations
 
@@ -25,6 +28,7 @@ import pandas as pd
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, NewtonIntegrator,
                   PyRunner, Vector3, pack, utils)
 
+from base.bond_order import NEIGHBOUR_CUTOFF_D, bond_order
 from base.dimensionless import shear_rate
 from yade_scripts.rheometer_cell import RheometerCell, callback
 
@@ -203,4 +207,14 @@ class WallCell(RheometerCell):
                 "bottom_shear_stress_Pa": float(steady.bottom_shear_stress_Pa.mean()),
                 "n_particles": g.n_particles, "n_wall_grains": 2 * g.n_wall_grains,
                 "n_z": g.n_z, "n_x": g.n_x, "n_y": g.n_y, "case": self.params.case,
-                "stress_area_m2": g.wall_area}
+                "stress_area_m2": g.wall_area, **self.specimen_order()}
+
+    def specimen_order(self) -> dict:
+        """The bond-orientational order of the specimen's grains now (module docstring), with
+        their neighbours among themselves across the periodic length and width; {} in a cell
+        narrower than two neighbour distances."""
+        g = self.geometry
+        if g.width_z < 2 * NEIGHBOUR_CUTOFF_D * g.diameter:
+            return {}
+        positions = np.array([tuple(O.bodies[i].state.pos) for i in self.free_grains()])
+        return bond_order(positions, g.diameter, (O.cell.hSize[0, 0], None, O.cell.hSize[2, 2]))
