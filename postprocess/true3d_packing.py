@@ -61,6 +61,26 @@ def _measured(value: float, spec: str) -> str:
     return "not recorded" if pd.isna(value) else format(value, spec)
 
 
+def _crystal_clause(lattice: pd.DataFrame, random: pd.DataFrame) -> str:
+    """The crystal-like fractions of the runs that recorded them, by start."""
+    parts = [f"{name} {'-'.join(dict.fromkeys((f'{recorded.min():.0%}', f'{recorded.max():.0%}')))}"
+             for name, recorded in (("lattice", lattice.crystal_fraction.dropna()),
+                                    ("disordered", random.crystal_fraction.dropna()))
+             if len(recorded)]
+    return f" (crystal-like grains where recorded: {', '.join(parts)})" if parts else ""
+
+
+def _friction_clause(lattice: pd.DataFrame, random: pd.DataFrame) -> str:
+    """Whether the ordered specimens slide below the wall-free friction, seed by seed."""
+    if lattice.below_wall_free.all() and not random.below_wall_free.any():
+        return "it slides below the wall-free friction, the disordered specimen flows at it"
+    seeds = ", ".join(f"{f:.3f}" for f in lattice.friction_coefficient)
+    return (f"its tau/sigma ({seeds}) is below the wall-free friction by more than two errors "
+            f"in {int(lattice.below_wall_free.sum())} of {len(lattice)} lattice seeds, the "
+            f"disordered start's in {int(random.below_wall_free.sum())} of {len(random)}: the "
+            "low friction is a seed-dependent state of the ordered specimen, not its order alone")
+
+
 def markdown(frame: pd.DataFrame, missing: list[str]) -> str:
     """Each start's runs and, when both starts have run, which state the lattice start selects."""
     lines = ["# The true 3D wall cell (n_z = 5, dry, I = 0.01, 1 kPa): lattice against disordered "
@@ -78,11 +98,10 @@ def markdown(frame: pd.DataFrame, missing: list[str]) -> str:
         lines += ["", "Not yet run: " + ", ".join(missing) + " (make sim-true3d-packing)."]
     if {"lattice", "random"} <= set(starts):
         lattice, random = starts["lattice"], starts["random"]
-        if lattice.ordered.all() and lattice.below_wall_free.all() and not random.ordered.any() \
-                and not random.below_wall_free.any():
-            verdict = ("every lattice start stays ordered and slides below the wall-free "
-                       "friction, every disordered start flows at it: the paper's protocol "
-                       "selects an ordered specimen, not the bulk flow")
+        if lattice.ordered.all() and not random.ordered.any():
+            verdict = ("every lattice start orders and no disordered start does: the paper's "
+                       "protocol selects an ordered specimen, not the disordered bulk"
+                       f"{_crystal_clause(lattice, random)}; {_friction_clause(lattice, random)}")
         elif not (lattice.ordered.any() or random.ordered.any()):
             verdict = "no start orders: the low friction is not the lattice's"
         else:

@@ -30,12 +30,20 @@ def test_an_ordered_slow_lattice_and_a_disordered_bulk_flow():
     assert "selects an ordered specimen" in text and "Not yet run" not in text
 
 
-def test_within_two_errors_is_not_below_and_unseparated_starts_are_said_so():
+def test_within_two_errors_is_not_below_and_a_mixed_friction_is_said_so():
     frame = T.verdicts(runs(("a", "lattice", 1, 0.355, 0.006, 0.661, 4.7),   # 1.5 errors below
+                            ("b", "lattice", 2, 0.331, 0.007, 0.661, 4.7),
                             ("c", "random", 1, 0.340, 0.004, 0.600, 4.6)), WALL_FREE)
-    assert frame.below_wall_free.tolist() == [False, True]
-    assert "do not separate cleanly" in T.markdown(frame, ["d"])
-    assert "Not yet run: d" in T.markdown(frame, ["d"])
+    assert frame.below_wall_free.tolist() == [False, True, True]
+    text = T.markdown(frame, ["d"])
+    assert "selects an ordered specimen" in text and "Not yet run: d" in text
+    assert "in 1 of 2 lattice seeds, the disordered start's in 1 of 1" in text
+
+
+def test_an_ordered_disordered_start_does_not_separate_the_starts():
+    frame = T.verdicts(runs(("a", "lattice", 1, 0.331, 0.007, 0.661, 4.7),
+                            ("c", "random", 1, 0.365, 0.006, 0.650, 4.6)), WALL_FREE)
+    assert "do not separate cleanly" in T.markdown(frame, [])
 
 
 def test_one_start_alone_gives_no_verdict():
@@ -56,3 +64,7 @@ def test_the_bond_order_is_shown_where_the_run_recorded_it():
                        WALL_FREE)
     text = T.markdown(frame, [])
     assert "| 78% | 0.389 |" in text and "| not recorded | not recorded |" in text
+    frame = T.verdicts(pd.concat([frame, runs(("c", "random", 1, 0.365, 0.006, 0.59, 4.1,
+                                               0.015, 0.06))]), WALL_FREE)
+    assert "where recorded: lattice 78%, disordered 2%" in \
+        T.markdown(frame, [])
