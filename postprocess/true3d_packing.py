@@ -37,7 +37,7 @@ RCP = 0.64
 """Random close packing of monodisperse spheres: a denser specimen is (partly) ordered."""
 COLUMNS = ["run_id", "friction_coefficient", "friction_coefficient_stderr",
            "packing_fraction", "coordination_number", "crystal_fraction",
-           "global_bond_order_Q6", "profile_nonlinearity", "converged", "strain", "cpu_time_s"]
+           "global_bond_order_Q6", "converged", "strain", "cpu_time_s"]
 
 
 def table_runs(table: Path = TABLE) -> dict[str, RunParams]:
