@@ -30,21 +30,26 @@ SOLID_BOND_PRODUCT = 0.7
 SOLID_BONDS = 7
 
 
+def shortest_period(diameter: float) -> float:
+    """The shortest periodic length the neighbour search takes: two cutoffs (below it a grain
+    would meet its own image)."""
+    return 2 * NEIGHBOUR_CUTOFF_D * diameter
+
+
 def neighbour_bonds(positions: np.ndarray, diameter: float,
                     periods: tuple[float | None, float | None, float | None]
                     ) -> tuple[np.ndarray, np.ndarray]:
     """The pairs (i, j) and bond vectors r_j - r_i of the centres closer than
     ``NEIGHBOUR_CUTOFF_D`` d; ``periods`` the box length along each axis, None where the axis is
-    not periodic. A periodic length below 2 cutoffs would let a grain meet its own image:
-    refused."""
+    not periodic. A periodic length below ``shortest_period`` is refused."""
     cutoff = NEIGHBOUR_CUTOFF_D * diameter
     pos = np.array(positions, dtype=float)
     span = np.ptp(pos, axis=0) + 4 * cutoff
     box = np.array([span[k] if L is None else L for k, L in enumerate(periods)])
     for k, L in enumerate(periods):
-        if L is not None and L < 2 * cutoff:
+        if L is not None and L < shortest_period(diameter):
             raise ValueError(f"periodic length {L!r} along axis {k} is below twice the neighbour "
-                             f"cutoff {2 * cutoff!r}")
+                             f"cutoff {shortest_period(diameter)!r}")
         if L is None:  # not periodic: a box wide enough that no pair wraps
             pos[:, k] -= pos[:, k].min() - 2 * cutoff
     pos %= box

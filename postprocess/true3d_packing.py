@@ -61,9 +61,14 @@ def _measured(value: float, spec: str) -> str:
     return "not recorded" if pd.isna(value) else format(value, spec)
 
 
+def _percent_range(values: pd.Series) -> str:
+    low, high = f"{values.min():.0%}", f"{values.max():.0%}"
+    return low if low == high else f"{low}-{high}"
+
+
 def _crystal_clause(lattice: pd.DataFrame, random: pd.DataFrame) -> str:
     """The crystal-like fractions of the runs that recorded them, by start."""
-    parts = [f"{name} {'-'.join(dict.fromkeys((f'{recorded.min():.0%}', f'{recorded.max():.0%}')))}"
+    parts = [f"{name} {_percent_range(recorded)}"
              for name, recorded in (("lattice", lattice.crystal_fraction.dropna()),
                                     ("disordered", random.crystal_fraction.dropna()))
              if len(recorded)]

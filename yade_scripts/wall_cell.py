@@ -28,7 +28,7 @@ import pandas as pd
 from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, NewtonIntegrator,
                   PyRunner, Vector3, pack, utils)
 
-from base.bond_order import NEIGHBOUR_CUTOFF_D, bond_order
+from base.bond_order import bond_order, shortest_period
 from base.dimensionless import shear_rate
 from yade_scripts.rheometer_cell import RheometerCell, callback
 
@@ -214,7 +214,7 @@ class WallCell(RheometerCell):
         their neighbours among themselves across the periodic length and width; {} in a cell
         narrower than two neighbour distances."""
         g = self.geometry
-        if g.width_z < 2 * NEIGHBOUR_CUTOFF_D * g.diameter:
+        if g.width_z < shortest_period(g.diameter):
             return {}
         positions = np.array([tuple(O.bodies[i].state.pos) for i in self.free_grains()])
         return bond_order(positions, g.diameter, (O.cell.hSize[0, 0], None, O.cell.hSize[2, 2]))
