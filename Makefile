@@ -67,7 +67,7 @@ demo: deps
 ##        non-zero) naming each row that failed, its exit status and log (yade_scripts/campaign.py)
 batch: deps
 	@test -n "$(TABLE)" || { echo "make batch: give TABLE=yade_scripts/tables/<name>.table" >&2; exit 2; }
-	$(PYTHON) -m yade_scripts.shear_cell --check-table $(TABLE)
+	$(PYTHON) -m yade_scripts.shear_cell --check-table $(TABLE) $(if $(LINES),--lines $(LINES))
 	$(PYTHON) -m yade_scripts.campaign $(TABLE) $(if $(LINES),--lines $(LINES)) \
 	  $(if $(SCHEDULER),--scheduler $(SCHEDULER),$(if $(SCHEDULER_FILE),--scheduler-file $(SCHEDULER_FILE),--workers $(JOBS)))
 
@@ -227,9 +227,11 @@ YADE ?= /usr/bin/yade-double
 ##        are skipped, interrupted rows resume; a day or more (a dry a = 0.5 row: about 40 min
 ##        of one core, an a = 2 row eight times that); the pendular rows take the compiled
 ##        wet law: build it and export YADE_PREFIX first (capillary_law/plugin/README.md);
-##        [LINES=11,12,16-18]: only those lines of the table (yade-batch's line numbers)
+##        [LINES=11,12,16-18]: only those lines of the table (yade-batch's line numbers; only
+##        they need to be runnable here)
 sim-collapse-dem:
-	$(PYTHON) -m yade_scripts.column_collapse --check-table $(COLLAPSE_DEM_TABLE)
+	$(PYTHON) -m yade_scripts.column_collapse --check-table $(COLLAPSE_DEM_TABLE) \
+	  $(if $(LINES),--lines $(LINES))
 	mkdir -p runs/collapse_dem/logs
 	yade-batch -j $(JOBS) --job-threads 1 --disable-pynotify --executable $(YADE) \
 	  $(if $(LINES),--lines $(LINES)) \

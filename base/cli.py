@@ -58,24 +58,52 @@ def finite_number(text: str) -> float:
     return value
 
 
+def batch_lines(text: str) -> list[int]:
+    """yade-batch's line list ``2,3-5,8`` as line numbers (an argparse ``type``)."""
+    lines = []
+    for part in text.split(","):
+        first, _, last = part.partition("-")
+        try:
+            span = range(int(first), int(last or first) + 1)
+        except ValueError:
+            span = range(0)
+        if not span:
+            where = repr(part) if part == text else f"{part!r} of {text!r}"
+            raise argparse.ArgumentTypeError(f"{where} is not a line or a range (format 2,3-5,8)")
+        lines += span
+    return lines
+
+
+def add_table_check(parser: argparse.ArgumentParser, what: str) -> None:
+    """A one-run command line's ``--check-table TABLE [--lines LINES]`` (``one_run_main``)."""
+    parser.add_argument("--check-table", type=Path, metavar="TABLE",
+                        help=f"validate every row of a yade-batch table of {what} and exit")
+    parser.add_argument("--lines", type=batch_lines, metavar="LINES",
+                        help="with --check-table: the lines (yade-batch's format 2,3-5,8) to be "
+                             "run here, each checked runnable (default: every line)")
+
+
 def one_run_main(label: str, errors: tuple[type[Exception], ...], table: Path | None,
-                 params: type[TableParams], start: Callable[[], object], fold: bool) -> int:
+                 params: type[TableParams], start: Callable[[], object], fold: bool,
+                 lines: list[int] | None = None) -> int:
     """The exit status of a command line of one run (``yade_scripts.shear_cell``,
     ``yade_scripts.column_collapse``): with a ``table`` (its --check-table), every row validated
-    as ``params`` (``TableParams.table_rows``), each not done yet checked runnable here
-    (``check_runnable_unless_done``), and their count said; else ``start()``, the run. 0; or 2 after
+    as ``params`` (``TableParams.table_rows``), each not done yet of ``lines`` (default: every
+    line) checked runnable here (``check_runnable_unless_done``), and their count said; else
+    ``start()``, the run. 0; or 2 after
     ``<label>: error: <message>`` on stderr for one of ``errors`` (a bad value, a folder of another
     run or a damaged one, raised before any simulation); with ``fold``, the message's white space
     folded into single spaces."""
     try:
         if table:
             rows = list(params.table_rows(table))
-            for n, row in rows:
+            selected = [(n, row) for n, row in rows if lines is None or n in lines]
+            for n, row in selected:
                 try:
                     check_runnable_unless_done(row)
                 except params.error as err:
                     raise params.error(f"table {table} line {n}: {err}") from None
-            print(f"{table}: {len(rows)} rows, all valid")
+            print(f"{table}: {len(rows)} rows, all valid; {len(selected)} selected")
         else:
             start()
     except errors as err:

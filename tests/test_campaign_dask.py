@@ -350,7 +350,7 @@ def test_each_row_command_line_rebuilds_its_row():
         for row in rows:
             row = RunParams.from_mapping({**row.to_dict(), "out_dir": "/shared/runs"})
             values = parse_cli(command_args(row))
-            for name in ("quiet", "verbose", "check_table"):
+            for name in ("quiet", "verbose", "check_table", "lines"):
                 values.pop(name)
             assert RunParams.from_mapping(values) == row, table
     assert checked >= 10

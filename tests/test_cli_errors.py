@@ -246,3 +246,24 @@ def test_batch_with_an_invalid_row_stops_before_yade_batch(tmp_path):
     assert proc.returncode != 0
     assert "line 2" in proc.stderr and "1.5" in proc.stderr
     assert not (tmp_path / "runs").exists()
+
+
+# --- the table commands' line lists (yade-batch's format) ---------------------------------------
+@pytest.mark.parametrize("lines", ["5-3", "x", "2,", "3--4"])
+@pytest.mark.parametrize("command", [
+    ("yade_scripts.campaign", "yade_scripts.campaign", "yade_scripts/tables/fig12.table"),
+    ("yade_scripts.column_collapse", "column_collapse", "--check-table",
+     "yade_scripts/collapse/collapse_dem.table"),
+])
+def test_a_bad_line_list_is_refused_naming_it(tmp_path, command, lines):
+    module, label, *args = command
+    proc = cli(module, *(str(ROOT / a) if a.endswith(".table") else a for a in args),
+               "--lines", lines, cwd=tmp_path)
+    assert_refused(proc, f"{lines!r}", f"{label}: error: ")
+    assert files_under(tmp_path) == []
+
+
+def test_a_line_list_names_its_lines():
+    from base.cli import batch_lines
+    assert batch_lines("2,3-5,8") == [2, 3, 4, 5, 8]
+    assert batch_lines("7") == [7]

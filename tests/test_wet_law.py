@@ -74,6 +74,11 @@ def test_a_table_with_a_plugin_row_not_done_is_refused_before_any_row_runs(tmp_p
     assert column_collapse.main(["--check-table", str(table)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "wet.table line 3: wet_law = 'plugin'" in err[0]
+    # the engines row alone runs here (make sim-collapse-dem LINES=2)
+    assert column_collapse.main(["--check-table", str(table), "--lines", "2"]) == 0
+    assert "2 rows, all valid; 1 selected" in capsys.readouterr().out
+    assert column_collapse.main(["--check-table", str(table), "--lines", "2-3"]) == 2
+    assert "wet.table line 3: wet_law = 'plugin'" in capsys.readouterr().err
     done = tmp_path / "a0.5_S0.2_L40d_W4d_seed1_plugin"
     done.mkdir()
     (done / SUMMARY).write_text("{}\n")

@@ -71,7 +71,7 @@ from dataclasses import replace
 from pathlib import Path
 from statistics import median
 
-from base.cli import OneLineParser
+from base.cli import OneLineParser, batch_lines
 from base import run_folder
 from base.run_params import DEFAULTS, RunParams, RunParamsError, read_table
 from base.saturation import S_CRIT
@@ -255,25 +255,8 @@ class Row:
         return (p.cell, *shape, wet)
 
 
-def parse_lines(text: str) -> list[int]:
-    """yade-batch's line list: ``2,3-5,8``."""
-    lines = []
-    for part in text.split(","):
-        try:
-            if "-" in part:
-                first, last = (int(x) for x in part.split("-"))
-                if last < first:
-                    raise ValueError
-                lines += range(first, last + 1)
-            else:
-                lines.append(int(part))
-        except ValueError:
-            raise RunParamsError(f"--lines {text}: {part!r} is not a line or a range "
-                                 "(format 2,3-5,8)") from None
-    return lines
-
-
-def table_rows(table: Path, lines: str | None, out_dir: Path | None) -> tuple[list[Row], list[int]]:
+def table_rows(table: Path, lines: list[int] | None,
+               out_dir: Path | None) -> tuple[list[Row], list[int]]:
     """The selected rows of a table, validated, one ``Row`` per run folder; and the selected
     lines that hold no row. Run folders are absolute (a relative ``out_dir`` is taken from the
     working directory, as a run started there takes it)."""
@@ -284,7 +267,7 @@ def table_rows(table: Path, lines: str | None, out_dir: Path | None) -> tuple[li
     heading = numbered[0][1]
     described = "description" in heading
     data = numbered[1:]
-    wanted = set(parse_lines(lines)) if lines else None
+    wanted = set(lines) if lines else None
     missing = sorted(wanted - {n for n, _ in data}) if wanted else []
     rows: dict[Path, Row] = {}
     for (n, cols), p in zip(data, params):
@@ -346,7 +329,7 @@ def parse_cli(argv) -> argparse.Namespace:
                                   "process per row); rows done are skipped, interrupted rows "
                                   "resume from their checkpoints.")
     p.add_argument("table", type=Path, help="the yade-batch table")
-    p.add_argument("--lines", help="table lines to run, yade-batch's format 2,3-5,8 "
+    p.add_argument("--lines", type=batch_lines, help="table lines to run, yade-batch's format 2,3-5,8 "
                                    "(default: every row)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS",

@@ -62,7 +62,8 @@ from yade import (O, Bo1_Sphere_Aabb, ForceResetter, InsertionSortCollider, Newt
                   Vector3, VTKRecorder, pack, utils)
 
 from base import run_folder
-from base.cli import DefaultsHelpFormatter, OneLineParser, finite_number, one_run_main
+from base.cli import (DefaultsHelpFormatter, OneLineParser, add_table_check, finite_number,
+                      one_run_main)
 from base.provenance import provenance
 from base.run_folder import CHECKPOINT, PARAMS, SUMMARY, RunFolderError, append_csv
 from capillary_law.plugin.plugin_law import contact_law_of
@@ -475,8 +476,7 @@ def parse_cli(argv) -> dict:
         p.add_argument("--" + name.replace("_", "-"), dest=name, type=kind, default=default,
                        help=HELP[name], metavar=metavar)
     p.add_argument("--quiet", action="store_true", help="no progress lines")
-    p.add_argument("--check-table", type=Path, metavar="TABLE",
-                   help="validate every row of a yade-batch table of collapses and exit")
+    add_table_check(p, "collapses")
     return vars(p.parse_args(argv))
 
 
@@ -488,14 +488,14 @@ def batch_row() -> CollapseParams:
 
 def main(argv=None) -> int:
     args = parse_cli(sys.argv[1:] if argv is None else argv)
-    quiet, table = args.pop("quiet"), args.pop("check_table")
+    quiet, table, lines = args.pop("quiet"), args.pop("check_table"), args.pop("lines")
 
     def start():
         params = batch_row() if os.environ.get("YADE_BATCH") else CollapseParams.from_mapping(args)
         run(params, quiet=quiet)
 
     return one_run_main("column_collapse", (CollapseParamsError, RunFolderError), table,
-                        CollapseParams, start, fold=True)
+                        CollapseParams, start, fold=True, lines=lines)
 
 
 if __name__ == "__main__":

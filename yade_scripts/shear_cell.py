@@ -19,7 +19,7 @@ import os
 import sys
 from pathlib import Path
 
-from base.cli import OneLineParser, one_run_main
+from base.cli import OneLineParser, add_table_check, one_run_main
 from base.run_folder import RunFolderError
 from base.run_params import DEFAULTS, HELP, RunParams, RunParamsError, read_table
 
@@ -40,8 +40,7 @@ def parse_cli(argv) -> dict:
                        else None)
     p.add_argument("--quiet", action="store_true", help="no progress lines")
     p.add_argument("--verbose", action="store_true", help="YADE's start-up banner too")
-    p.add_argument("--check-table", type=Path, metavar="TABLE",
-                   help="validate every row of a yade-batch table and exit")
+    add_table_check(p, "shear-cell runs")
     return vars(p.parse_args(argv))
 
 
@@ -57,7 +56,8 @@ def batch_row_values(defaults: dict) -> dict:
 
 def main(argv=None) -> int:
     args = parse_cli(sys.argv[1:] if argv is None else argv)
-    quiet, verbose, table = args.pop("quiet"), args.pop("verbose"), args.pop("check_table")
+    quiet, verbose = args.pop("quiet"), args.pop("verbose")
+    table, lines = args.pop("check_table"), args.pop("lines")
 
     def start():
         batch = bool(os.environ.get("YADE_BATCH"))
@@ -71,7 +71,7 @@ def main(argv=None) -> int:
         runner.run(params, quiet=quiet)
 
     return one_run_main("shear_cell", (RunParamsError, RunFolderError), table, RunParams, start,
-                        fold=False)
+                        fold=False, lines=lines)
 
 
 if __name__ == "__main__":
