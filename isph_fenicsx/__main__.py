@@ -247,11 +247,15 @@ def _add_regularisation(cmd) -> None:
                      metavar="PER_S", help="floor on the shear rate in 1/s, > 0")
     cmd.add_argument("--p-min", type=finite_number, default=defaults.p_min, metavar="PA",
                      help="floor on the pressure in the inertia number, Pa, > 0")
+    cmd.add_argument("--tensile-strength", type=finite_number, default=None, metavar="PA",
+                     help="a cohesive law's tensile strength sigma_t in Pa, > 0: its cohesion "
+                          "lost linearly from p = 0 to p = -sigma_t (default: kept in tension)")
 
 
 def _regularisation(args) -> Regularisation:
     return Regularisation(gamma_dot_min=args.gamma_dot_min, p_min=args.p_min,
-                          mu_max=args.mu_max, inertia_min=args.inertia_min)
+                          mu_max=args.mu_max, inertia_min=args.inertia_min,
+                          tensile_strength=args.tensile_strength)
 
 
 # --- configurations: built and validated before any folder is touched -------------------------

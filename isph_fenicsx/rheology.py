@@ -33,6 +33,13 @@ Regularisation (static zones and vanishing pressure), applied identically to eve
   yield stress c + mu_s p of a cohesive or frictional law is reached smoothly (below
   gamma_dot_min the material is a fluid of viscosity (c + mu p) / gamma_dot_min, capped);
 * p is replaced by max(p, p_min): I stays finite at the free surface and in tension;
+* tension (p < 0), where no law was measured: by default a cohesive law keeps its whole cohesion,
+  its yield stress c + mu p_min. With a tensile strength sigma_t (``tensile_strength``, Pa) the
+  cohesion is lost linearly in tension, c (1 + p / sigma_t) for -sigma_t < p < 0 and none below
+  -sigma_t (a tension cut-off: a material that cracks). sigma_t = c / mu_s makes the yield
+  stress the Drucker-Prager cone's c + mu_s p down to its apex; a smaller sigma_t is the
+  geotechnical tension cut-off, which lowers a cohesive cut's critical height from Culmann's
+  4 (c / rho g) tan(45 + phi / 2) towards Rankine's half of it (Drucker 1953);
 * the viscosity is clipped to [0, mu_max]: a static zone is a very viscous, slowly creeping fluid;
 * optionally (``inertia_min`` > 0) I is floored at inertia_min: the law is not extrapolated below
   the smallest inertia number it was fitted at, which gives each law its own static viscosity
@@ -71,6 +78,7 @@ class Regularisation:
     p_min: float = 10.0          # Pa
     mu_max: float = 1e4          # Pa s
     inertia_min: float = 0.0     # optional floor on I (0: off); see the module docstring
+    tensile_strength: float | None = None  # Pa; None: the cohesion kept in tension (docstring)
 
     def __post_init__(self):
         for key in ("gamma_dot_min", "p_min", "mu_max"):
@@ -79,6 +87,25 @@ class Regularisation:
                 raise RheologyError(f"regularisation {key} = {value!r} must be > 0")
         if not (math.isfinite(self.inertia_min) and self.inertia_min >= 0):
             raise RheologyError(f"regularisation inertia_min = {self.inertia_min!r} must be >= 0")
+        sigma_t = self.tensile_strength
+        if sigma_t is not None and not (math.isfinite(sigma_t) and sigma_t > 0):
+            raise RheologyError(f"regularisation tensile_strength = {sigma_t!r} must be > 0 (Pa)")
+
+    def cohesion_in_tension(self, cohesion: float, pressure):
+        """The cohesion c at the pressure p (Pa, numpy array): c, or with a tensile strength
+        sigma_t, c clip(1 + p / sigma_t, 0, 1) (the module docstring)."""
+        p = np.asarray(pressure, dtype=float)
+        if self.tensile_strength is None:
+            return np.full_like(p, cohesion)
+        return cohesion * np.clip(1.0 + p / self.tensile_strength, 0.0, 1.0)
+
+    def describe(self) -> dict:
+        """The floors and cap; the tensile strength only when given (a record made before it
+        existed kept the cohesion in tension, as its absence says)."""
+        values = vars(self).copy()
+        if self.tensile_strength is None:
+            del values["tensile_strength"]
+        return values
 
 
 @dataclass(frozen=True)
@@ -144,7 +171,8 @@ class Rheology:
             mu = a * inertia ** (-b)
         else:
             mu_s, mu_2, i0 = self.coefficients[:3]
-            cohesion = self.coefficients[3] if self.kind == "cohesive-mu-i" else 0.0
+            cohesion = reg.cohesion_in_tension(self.coefficients[3], pressure) \
+                if self.kind == "cohesive-mu-i" else 0.0
             friction = mu_s + (mu_2 - mu_s) / (i0 / inertia + 1.0)
             gd = np.sqrt(np.asarray(gamma_dot, dtype=float) ** 2 + reg.gamma_dot_min ** 2)
             mu = (cohesion + friction * np.maximum(np.asarray(pressure, dtype=float), reg.p_min)) / gd
@@ -168,7 +196,7 @@ class Rheology:
         return {"name": self.name, "kind": self.kind, "coefficients": list(self.coefficients),
                 "grain_diameter_m": self.grain_diameter_m,
                 "grain_density_kg_m3": self.grain_density_kg_m3,
-                "regularisation": vars(self.regularisation).copy()}
+                "regularisation": self.regularisation.describe()}
 
 
 def _read_fit_file(path: Path, saturation: float | None) -> Rheology:

@@ -85,6 +85,7 @@ def test_eq26_bulk_density_of_table1_sand():
     (["run", "--column", "0.2,0.1", "--domain", "0.3,0.11"], "needs 0.012 m of air"),
     (["run", "--domain", "1,1"], "--domain applies to --column or --trapezoid only"),
     (["run", "--column", "0.2,0.1", "--material", "nope"], "unknown material 'nope'"),
+    (["run", "--tensile-strength", "0"], "tensile_strength = 0.0 must be > 0"),
 ])
 def test_cli_rejects_bad_input_with_status_2(args, message):
     proc = subprocess.run([sys.executable, "-m", "isph_fenicsx", *args], capture_output=True,
@@ -100,6 +101,32 @@ def test_cohesive_law_adds_its_cohesion_to_the_shear_stress():
     gamma_dot, p = np.array([0.5, 5.0, 50.0]), np.array([200.0, 1000.0, 3000.0])
     tau = cohesive.viscosity(gamma_dot, p) * gamma_dot
     np.testing.assert_allclose(tau - friction.viscosity(gamma_dot, p) * gamma_dot, 280.0, rtol=1e-9)
+
+
+def test_a_tensile_strength_takes_the_cohesion_away_linearly_in_tension():
+    """Yield stress tau |gamma_dot| -> c + mu p_min where p < p_min (cohesion kept, the default);
+    with sigma_t: c (1 + p / sigma_t) + mu p_min for -sigma_t < p < 0, mu p_min below; in
+    compression the law unchanged. At a slow shear rate the friction is mu_s (I -> 0)."""
+    c, sigma_t, p_min = 280.0, 700.0, 1e-9
+    slow = np.full(5, 1e-9)
+    p = np.array([-1400.0, -700.0, -350.0, 0.0, 500.0])
+    kept = Regularisation(gamma_dot_min=1e-15, p_min=p_min, mu_max=1e30)
+    cut = Regularisation(gamma_dot_min=1e-15, p_min=p_min, mu_max=1e30, tensile_strength=sigma_t)
+    law = parse_rheology(f"cohesive-mu-i:0.36,0.9,0.75,{c}", 1e-3, 2660.0)
+    tau_kept = law.with_regularisation(kept).viscosity(slow, p) * slow
+    tau_cut = law.with_regularisation(cut).viscosity(slow, p) * slow
+    mu_p = 0.36 * np.maximum(p, p_min)
+    np.testing.assert_allclose(tau_kept, c + mu_p, rtol=1e-6)
+    np.testing.assert_allclose(tau_cut, [0.0, 0.0, c / 2, c, c + 0.36 * 500.0], rtol=1e-6,
+                               atol=1e-6)
+    assert cut.describe()["tensile_strength"] == sigma_t
+    assert "tensile_strength" not in kept.describe()  # as the records made before it say
+    friction = parse_rheology("mu-i:0.36,0.9,0.75", 1e-3, 2660.0)
+    np.testing.assert_array_equal(friction.with_regularisation(cut).viscosity(slow, p),
+                                  friction.with_regularisation(kept).viscosity(slow, p))
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(RheologyError, match="tensile_strength"):
+            Regularisation(tensile_strength=bad)
 
 
 def test_law_of_the_saturation_from_the_project_file(tmp_path):

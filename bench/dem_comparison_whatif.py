@@ -1,16 +1,20 @@
-"""The continuum beside a DEM collapse still running: a look before it ends, not a result (the
-comparison of results/ takes finished runs only). Builds the column the comparison would
-(``dem_comparison.continuum_config``) from the run's params.json and outputs so far, runs it to
-the DEM's last output into runs/collapse/unfinished_<run id>[_c<PA>]/ and prints, every tenth
-DEM output, the DEM's runout beside the continuum's (own fronts); ``--cohesion`` replaces the
-law's cohesion (a what-if, e.g. the cohesion the periodic cell measured at a lower stress).
+"""The continuum beside one DEM collapse, finished or still running, with the law changed: a
+what-if, not a result (the comparison of results/ runs the law as fitted, on finished runs).
+Builds the column the comparison would (``dem_comparison.continuum_config``) from the run's
+folder, runs it to the DEM's last output into runs/collapse/whatif_<run id>[_c<PA>][_st<PA>]/
+and prints, every tenth DEM output and at the end, the DEM's runout beside the continuum's
+(own fronts). ``--cohesion`` replaces the law's cohesion (e.g. the cohesion the periodic cell
+measured at a lower stress); ``--tensile-strength`` gives it a tensile strength (``rheology.
+Regularisation.tensile_strength``: the cohesion lost in tension), and ``--tensile-strength apex``
+the Drucker-Prager apex's c / mu_s.
 
-The packing at release phi0, which a finished run's summary gives, is read from the run's first
-free-surface output: its bins' thickness is count V / (phi0 W dx) (``collapse_measure.
-free_surface``), so phi0 = count V / (thickness W dx) in every bin that holds grains.
+For a run still going, the packing at release phi0, which a finished run's summary gives, is
+read from the run's first free-surface output: its bins' thickness is count V / (phi0 W dx)
+(``collapse_measure.free_surface``), so phi0 = count V / (thickness W dx) in every bin that holds
+grains.
 
-    PYTHONPATH=. OMP_NUM_THREADS=1 /usr/bin/python3 bench/dem_comparison_unfinished.py \
-        runs/collapse_dem/a2_S0.2_L40d_W4d_seed1_plugin
+    PYTHONPATH=. OMP_NUM_THREADS=1 /usr/bin/python3 bench/dem_comparison_whatif.py \
+        runs/collapse_dem/a2_S0.2_L40d_W4d_seed1_plugin --tensile-strength apex
 """
 import argparse
 import json
@@ -47,7 +51,7 @@ def unfinished_dem(run_dir: Path) -> dem_comparison.DemCollapse:
     L0 = params["column_length_d"] * d
     series = pd.read_csv(run_dir / "timeseries.csv")
     return dem_comparison.DemCollapse(
-        run_id=f"unfinished_{run_dir.name}", aspect_ratio=params["aspect_ratio"],
+        run_id=run_dir.name, aspect_ratio=params["aspect_ratio"],
         saturation=params["saturation"], column_length_m=L0,
         column_height_m=params["aspect_ratio"] * L0, crest_length_m=L0,
         packing_fraction=release_packing(run_dir, d / 2, params["width_d"] * d),
@@ -65,16 +69,26 @@ def main(argv=None):
     p.add_argument("dem_run", type=Path)
     p.add_argument("--cohesion", type=float, metavar="PA",
                    help="this cohesion in place of the law's (its mu(I) and regularisation kept)")
+    p.add_argument("--tensile-strength", metavar="PA",
+                   help="the law's tensile strength in Pa, or 'apex' for c / mu_s")
     args = p.parse_args(argv)
-    dem = unfinished_dem(args.dem_run)
+    finished = (args.dem_run / "summary.json").is_file()
+    dem = dem_comparison.DemCollapse.read(args.dem_run) if finished else unfinished_dem(args.dem_run)
     config = dem_comparison.continuum_config(dem)
-    run_id = dem.run_id
+    run_id = f"whatif_{dem.run_id}"
+    mu_s, mu_2, inertia_0, cohesion = config.rheology.coefficients
+    regularisation = config.rheology.regularisation
     if args.cohesion is not None:
-        mu_s, mu_2, inertia_0, _ = config.rheology.coefficients
-        law = parse_rheology(f"cohesive-mu-i:{mu_s},{mu_2},{inertia_0},{args.cohesion}",
-                             dem.grain_diameter_m, dem.grain_density_kg_m3)
-        config = replace(config, rheology=law.with_regularisation(config.rheology.regularisation))
-        run_id += f"_c{args.cohesion:g}"
+        cohesion = args.cohesion
+        run_id += f"_c{cohesion:g}"
+    if args.tensile_strength is not None:
+        sigma_t = (cohesion / mu_s if args.tensile_strength == "apex"
+                   else float(args.tensile_strength))
+        regularisation = replace(regularisation, tensile_strength=sigma_t)
+        run_id += f"_st{sigma_t:.0f}"
+    law = parse_rheology(f"cohesive-mu-i:{mu_s},{mu_2},{inertia_0},{cohesion}",
+                         dem.grain_diameter_m, dem.grain_density_kg_m3)
+    config = replace(config, rheology=law.with_regularisation(regularisation))
     config.validate()
     record = campaign.run_config(config, run_id)
     L0, tau = dem.column_length_m, dem.time_scale_s
@@ -84,7 +98,8 @@ def main(argv=None):
           f"{dem_comparison.cohesion_number(config, dem.column_height_m):.3f}, standing face "
           f"heights {dem_comparison.standing_face_heights(config)} m, H0 {dem.column_height_m} m")
     print("t/tau,dem_runout,continuum_runout")
-    for t, runout in zip(series.time_s[::10], series.runout[::10]):
+    shown = series.iloc[sorted({*range(0, len(series), 10), len(series) - 1})]
+    for t, runout in zip(shown.time_s, shown.runout):
         at = continuum.iloc[(continuum.time_s - t).abs().argmin()]
         print(f"{t / tau:.2f},{runout:.4f},{(at.front_m - L0) / L0:.4f}")
 
