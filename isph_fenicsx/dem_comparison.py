@@ -230,18 +230,27 @@ def cohesion_number(config: CollapseConfig, height: float) -> float:
 
 def standing_face_heights(config: CollapseConfig) -> tuple[float, float]:
     """The heights below which a vertical face of the law's material stands at rest, as a
-    Mohr-Coulomb solid of cohesion c and friction angle phi = atan(mu_s) under the column's
-    weight rho_bulk g: the textbook bounds of soil mechanics for an unsupported vertical cut,
-    2 and 4 times (c / (rho g)) tan(pi/4 + phi/2) (the depth of the Rankine tension crack, a
-    lower bound; Culmann's plane wedge, an upper one). Between them the face may stand or fail;
-    a column of cohesion number Co = c / (rho g H0) stands for Co above 1 / (4 tan(pi/4 + phi/2))
-    at most and surely for Co above twice that. (0, 0) without cohesion. A sloping face (the
-    trapezoid's 45 deg) stands at least as high."""
+    Mohr-Coulomb solid under the column's weight rho_bulk g: the textbook bounds of soil
+    mechanics for an unsupported vertical cut, 2 and 4 times (c' / (rho g)) tan(pi/4 + phi/2)
+    (the depth of the Rankine tension crack, a lower bound; Culmann's plane wedge, an upper
+    one). Between them the face may stand or fail; a column of cohesion number
+    Co = c / (rho g H0) stands for Co above cos(phi) / (4 tan(pi/4 + phi/2)) at most and surely
+    for Co above twice that. (0, 0) without cohesion. A sloping face (the trapezoid's 45 deg)
+    stands at least as high.
+
+    The law's tau = c + mu p is the radius of the Mohr circle against its centre (the solver's
+    deviatoric stress (c + mu p) D / |D| in plane strain; the rheometer's tau_xy / sigma_yy with
+    sigma_xx = sigma_yy), a Drucker-Prager law, which in plane strain is Mohr-Coulomb's
+    (sigma_1 - sigma_3) / 2 = c' cos(phi) + p sin(phi): sin(phi) = mu_s, c' = c / cos(phi)."""
     if config.rheology.kind != "cohesive-mu-i":
         return 0.0, 0.0
     mu_s, cohesion = config.rheology.coefficients[0], config.rheology.coefficients[3]
-    scale = cohesion / (config.granular_density * config.gravity) * math.tan(
-        math.pi / 4 + math.atan(mu_s) / 2)
+    if not mu_s < 1.0:
+        raise ValueError(f"mu_s = {mu_s}: a Drucker-Prager law with mu_s >= 1 has no "
+                         "Mohr-Coulomb angle")
+    phi = math.asin(mu_s)
+    scale = cohesion / math.cos(phi) / (config.granular_density * config.gravity) * math.tan(
+        math.pi / 4 + phi / 2)
     return 2 * scale, 4 * scale
 
 

@@ -37,9 +37,9 @@ Regularisation (static zones and vanishing pressure), applied identically to eve
   its yield stress c + mu p_min. With a tensile strength sigma_t (``tensile_strength``, Pa) the
   cohesion is lost linearly in tension, c (1 + p / sigma_t) for -sigma_t < p < 0 and none below
   -sigma_t (a tension cut-off: a material that cracks). sigma_t = c / mu_s makes the yield
-  stress the Drucker-Prager cone's c + mu_s p down to its apex; a smaller sigma_t is the
-  geotechnical tension cut-off, which lowers a cohesive cut's critical height from Culmann's
-  4 (c / rho g) tan(45 + phi / 2) towards Rankine's half of it (Drucker 1953);
+  stress the Drucker-Prager cone's c + mu_s p down to its apex; a smaller sigma_t is a tension
+  cut-off, which lowers a cohesive face's critical height from Culmann's bound towards
+  Rankine's (``dem_comparison.standing_face_heights``);
 * the viscosity is clipped to [0, mu_max]: a static zone is a very viscous, slowly creeping fluid;
 * optionally (``inertia_min`` > 0) I is floored at inertia_min: the law is not extrapolated below
   the smallest inertia number it was fitted at, which gives each law its own static viscosity

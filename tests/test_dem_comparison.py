@@ -204,14 +204,16 @@ def test_the_fig17_rows_are_the_trapezoids_in_metres():
 def test_a_frictionless_face_stands_between_two_and_four_c_over_rho_g(tmp_path, law_file):
     """Without friction (mu_s = 0, tan(pi/4) = 1) the vertical-cut bounds are 2 c / (rho g)
     (the tension crack) and 4 c / (rho g) (Culmann); friction raises both by
-    tan(pi/4 + phi/2); no cohesion, no standing face."""
+    tan(pi/4 + phi/2) / cos(phi), phi = asin(mu_s) (the law's Mohr-Coulomb angle in plane
+    strain); no cohesion, no standing face."""
     wet = D.continuum_config(D.DemCollapse.read(dem_run(tmp_path / "wet", saturation=0.2)),
                              law_file)
     weight = wet.granular_density * wet.gravity
     frictionless = replace(wet, rheology=replace(wet.rheology, coefficients=(0.0, 0.7, 0.3, 250.0)))
     assert D.standing_face_heights(frictionless) == pytest.approx((500.0 / weight, 1000.0 / weight))
     low, high = D.standing_face_heights(wet)
-    passive = math.tan(math.pi / 4 + math.atan(0.37) / 2)
+    phi = math.asin(0.37)
+    passive = math.tan(math.pi / 4 + phi / 2) / math.cos(phi)
     assert (low, high) == pytest.approx((500.0 / weight * passive, 1000.0 / weight * passive))
     dry = D.continuum_config(D.DemCollapse.read(dem_run(tmp_path / "dry", saturation=0.0)),
                              law_file)
