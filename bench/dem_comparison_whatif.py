@@ -5,8 +5,9 @@ folder, runs it to the DEM's last output into runs/collapse/whatif_<run id>[_c<P
 and prints, every tenth DEM output and at the end, the DEM's runout beside the continuum's
 (own fronts). ``--cohesion`` replaces the law's cohesion (e.g. the cohesion the periodic cell
 measured at a lower stress); ``--tensile-strength`` gives it a tensile strength (``rheology.
-Regularisation.tensile_strength``: the cohesion lost in tension), and ``--tensile-strength apex``
-the Drucker-Prager apex's c / mu_s.
+Regularisation.tensile_strength``: the cohesion lost in tension; ``apex`` or ``rumpf`` as
+``dem_comparison.tensile_strength`` says). For a finished run, ``make collapse-dem-law-scan``
+(``sim-dem-law-scan``) makes the same runs and keeps their table.
 
 For a run still going, the packing at release phi0, which a finished run's summary gives, is
 read from the run's first free-surface output: its bins' thickness is count V / (phi0 W dx)
@@ -20,7 +21,6 @@ import argparse
 import json
 import math
 import sys
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +28,6 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from isph_fenicsx import campaign, dem_comparison  # noqa: E402
-from isph_fenicsx.rheology import parse_rheology  # noqa: E402
 
 
 def release_packing(run_dir: Path, radius: float, width: float) -> float:
@@ -70,25 +69,20 @@ def main(argv=None):
     p.add_argument("--cohesion", type=float, metavar="PA",
                    help="this cohesion in place of the law's (its mu(I) and regularisation kept)")
     p.add_argument("--tensile-strength", metavar="PA",
-                   help="the law's tensile strength in Pa, or 'apex' for c / mu_s")
+                   help="the law's tensile strength in Pa, 'apex' (c / mu_s) or 'rumpf' (c / k)")
     args = p.parse_args(argv)
     finished = (args.dem_run / "summary.json").is_file()
     dem = dem_comparison.DemCollapse.read(args.dem_run) if finished else unfinished_dem(args.dem_run)
     config = dem_comparison.continuum_config(dem)
     run_id = f"whatif_{dem.run_id}"
-    mu_s, mu_2, inertia_0, cohesion = config.rheology.coefficients
-    regularisation = config.rheology.regularisation
     if args.cohesion is not None:
-        cohesion = args.cohesion
-        run_id += f"_c{cohesion:g}"
+        config = dem_comparison.law_variant(config, cohesion=args.cohesion)
+        run_id += f"_c{args.cohesion:g}"
     if args.tensile_strength is not None:
-        sigma_t = (cohesion / mu_s if args.tensile_strength == "apex"
-                   else float(args.tensile_strength))
-        regularisation = replace(regularisation, tensile_strength=sigma_t)
+        sigma_t = dem_comparison.tensile_strength(args.tensile_strength, config,
+                                                  Path(dem_comparison.LAW_FILE))
+        config = dem_comparison.law_variant(config, tensile_strength=sigma_t)
         run_id += f"_st{sigma_t:.0f}"
-    law = parse_rheology(f"cohesive-mu-i:{mu_s},{mu_2},{inertia_0},{cohesion}",
-                         dem.grain_diameter_m, dem.grain_density_kg_m3)
-    config = replace(config, rheology=law.with_regularisation(regularisation))
     config.validate()
     record = campaign.run_config(config, run_id)
     L0, tau = dem.column_length_m, dem.time_scale_s

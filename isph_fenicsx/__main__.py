@@ -9,9 +9,12 @@ Commands (``<command> --help`` lists each one's options, units and defaults):
   sim-dem-comparison  every finished DEM collapse (runs/collapse_dem/) beside the same column
              in the continuum solver with the periodic cell's law; results/collapse_dem_vs_
              continuum.csv, _series.csv, the figure (dem_comparison.py)
+  sim-dem-law-scan  one DEM collapse beside continuum runs of its law changed (other
+             cohesions, a tensile strength); results/collapse_dem_law_scan<tag>.csv
   runout-law  the dry columns' runout law X = lam a^alpha refitted from the committed
              comparison: results/collapse_runout_law.csv (seconds)
-  plot-fig15, plot-fig17, plot-dem-comparison   figures from the committed results (seconds)
+  plot-fig15, plot-fig17, plot-dem-comparison, plot-dem-law-scan   figures from the committed
+             results (seconds)
   demo       a coarse, short Fig. 15 collapse end to end (about a minute)
 
 Bad input (unknown preset, slip length <= 0, --t-end 0, a column outside the domain, ...) stops
@@ -110,6 +113,15 @@ def _numbers(count: int, form: str):
             raise argparse.ArgumentTypeError(f"{text!r} is not {form} ({count} numbers)")
         return tuple(_positive(part) for part in parts)
     return parse
+
+
+def _cohesions(text: str) -> list[float]:
+    """Cohesions in Pa, >= 0, separated by commas."""
+    values = [finite_number(part) for part in text.split(",")]
+    bad = [v for v in values if v < 0]
+    if bad:
+        raise argparse.ArgumentTypeError(f"{bad[0]:g} must be >= 0 (Pa)")
+    return values
 
 
 def _name(what: str, allow_empty: bool = False):
@@ -220,12 +232,36 @@ def _parser() -> argparse.ArgumentParser:
                      help="mesh cells over the column height H0 (default: at least "
                           f"{dem_comparison.MIN_CELLS_PER_HEIGHT}, cells no larger than "
                           f"{dem_comparison.MAX_CELL_DIAMETERS} grain diameters)")
+    scan = command("sim-dem-law-scan", "one DEM collapse beside its law changed",
+                   "One finished DEM collapse beside the continuum run as sim-dem-comparison "
+                   "runs it, with the law as fitted and changed: each of --cohesions, each of "
+                   "--tensile-strengths (dem_comparison.py, law scan), in runs/collapse/"
+                   "scan_<run id>_<variant>/ (read back as sim-dem-comparison does; --rerun: "
+                   "always run); then results/collapse_dem_law_scan<tag>.csv.")
+    scan.add_argument("--dem-run", type=Path, required=True, metavar="RUN_DIR",
+                      help="the DEM collapse's run folder")
+    scan.add_argument("--cohesions", type=_cohesions, default=[], metavar="PA,...",
+                      help="cohesions in Pa in place of the law's (kept in tension)")
+    scan.add_argument("--tensile-strengths", type=lambda text: text.split(","), default=[],
+                      metavar="PA|apex|rumpf,...",
+                      help="tensile strengths of the law: Pa, apex (c / mu_s), rumpf (the law "
+                           "file's Rumpf stress c / k)")
+    scan.add_argument("--law-file", type=Path, default=Path(dem_comparison.LAW_FILE),
+                      help="the rheology file of the law (schema 2, kind cohesive-mu-i)")
+    scan.add_argument("--tag", type=_name("--tag", allow_empty=True), default="",
+                      help="suffix of the result file")
+    scan.add_argument("--rerun", action="store_true",
+                      help="run every variant again, also one already run by the present sources")
     command("plot-dem-comparison", "the DEM comparison figure from the committed results",
             "Figure from results/collapse_dem_vs_continuum*.csv and collapse_runout_law.csv; "
             "runs no simulation.")
     command("runout-law", "the dry columns' runout law from the committed comparison",
             "results/collapse_runout_law.csv refitted from results/collapse_dem_vs_continuum.csv "
             "(runout_law.py); runs no simulation.")
+    command("plot-dem-law-scan", "the law scan's figure from the committed results",
+            "Figure from results/collapse_dem_law_scan<tag>.csv; runs no simulation."
+            ).add_argument("--tag", type=_name("--tag", allow_empty=True), default="",
+                           help="suffix of the result file")
     for name in ("plot-fig15", "plot-fig17"):
         command(name, f"{name[5:].replace('fig', 'Fig. ')} from the committed results (seconds)",
                 "Figure from results/<fig><tag>.csv (and _surfaces.csv); runs no simulation."
@@ -508,6 +544,9 @@ def main(argv=None) -> int:
             elif args.command == "sim-dem-comparison":
                 comparison = campaign.dem_comparison_cases(args.dem_runs, args.law_file,
                                                            args.cells_per_height)  # every run of the command validated before the first starts
+            elif args.command == "sim-dem-law-scan":
+                scanned, variants = campaign.law_scan_cases(args.dem_run, args.cohesions,
+                                                            args.tensile_strengths, args.law_file)
             elif args.command == "demo":
                 config, run_id = cases.fig15_config(cells_per_metre=100.0, t_end=0.1), "demo"
                 config.validate()
@@ -545,6 +584,15 @@ def main(argv=None) -> int:
                 campaign.sim_dem_comparison(comparison, args.law_file, args.dem_runs,
                                             reuse=not args.rerun)
                 print("\n".join(map(str, plotting.plot_dem_comparison())))
+            elif args.command == "sim-dem-law-scan":
+                for slug, _, _ in variants:
+                    folders.claim(_run_folder(f"scan_{scanned.run_id}_{slug}"))
+                campaign.run_config = _claiming_run_config(folders, run_config)
+                campaign.sim_law_scan(scanned, variants, args.law_file, args.tag,
+                                      reuse=not args.rerun)
+                print("\n".join(map(str, plotting.plot_law_scan(tag=args.tag))))
+            elif args.command == "plot-dem-law-scan":
+                print("\n".join(map(str, plotting.plot_law_scan(tag=args.tag))))
             elif args.command == "runout-law":
                 print(campaign.runout_law_from_results())
             elif args.command == "plot-dem-comparison":

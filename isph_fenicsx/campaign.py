@@ -155,6 +155,13 @@ DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "dem_wet_law", "column_le
                "dem_height_ratio", "continuum_height_ratio", "dem_collapsed_area_m2",
                "continuum_collapsed_area_m2", "continuum_area_change_percent",
                "continuum_stopped_by", "cells_per_metre", "continuum_wall_time_s"]
+LAW_SCAN_COLUMNS = ["run_id", "variant", "column_height_m", "cohesion_Pa", "tensile_strength_Pa",
+                    "cohesion_number", "standing_face_height_low_m", "standing_face_height_high_m", "time_tau",
+                    "dem_runout", "continuum_runout", "continuum_over_dem", "dem_height_ratio",
+                    "continuum_height_ratio", "continuum_stopped_by", "cells_per_metre",
+                    "continuum_wall_time_s"]
+"""results/collapse_dem_law_scan*.csv: the comparison's columns for one DEM column and each
+variant of the continuum's law (``tensile_strength_Pa`` empty: the cohesion kept in tension)."""
 DEM_SERIES_COLUMNS = ["run_id", "source", "time_tau", "runout"]
 DEM_PROFILE_COLUMNS = ["run_id", "source", "time_tau", "x_m", "h_m"]
 
@@ -228,6 +235,55 @@ def sim_dem_comparison(comparison_cases: list[tuple], law_file: Path, dem_runs: 
                 write_result(Path(results) / f"{name}.csv", fig17, dem_comparison.FIG17_COLUMNS,
                              {r["run_id"]: params[r["run_id"]] for r in fig17}, wall,
                              law_file=str(law_file), dem_runs=str(dem_runs))
+    return rows
+
+
+def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: list[str],
+                   law_file: Path = REPO / dem_comparison.LAW_FILE) -> tuple:
+    """(DemCollapse, [(slug, variant, CollapseConfig)]) of a law scan on one finished DEM
+    collapse (``dem_comparison.law_variant``): the law as fitted, each cohesion (Pa, the
+    cohesion kept in tension), each tensile strength (``dem_comparison.tensile_strength``: Pa,
+    ``apex`` or ``rumpf``; the law's cohesion); each configuration validated, nothing runs."""
+    dem = dem_comparison.DemCollapse.read(Path(dem_run))
+    fitted = dem_comparison.continuum_config(dem, law_file)
+    variants = [("law", "as fitted", fitted)]
+    variants += [(f"c{c:g}", f"c = {c:g} Pa", dem_comparison.law_variant(fitted, cohesion=c))
+                 for c in cohesions]
+    for name in tensile_strengths:
+        sigma = dem_comparison.tensile_strength(name, fitted, law_file)
+        label = f"sigma_t = {sigma:.0f} Pa" + ("" if name[:1].isdigit() else f" ({name})")
+        variants.append((f"st{sigma:.0f}", label,
+                         dem_comparison.law_variant(fitted, tensile_strength=sigma)))
+    slugs = [slug for slug, _, _ in variants]
+    repeated = sorted({slug for slug in slugs if slugs.count(slug) > 1})
+    if repeated:
+        raise ValueError(f"law scan: the variants {', '.join(repeated)} are named twice")
+    for _, _, config in variants:
+        config.validate()
+    return dem, variants
+
+
+def sim_law_scan(dem: dem_comparison.DemCollapse, variants: list[tuple], law_file: Path,
+                 tag: str = "", results: Path = RESULTS, reuse: bool = True) -> list[dict]:
+    """Each variant of ``law_scan_cases`` run (runs/collapse/scan_<run id>_<slug>/, read back
+    as ``run_config`` says) beside the one DEM collapse; writes results/collapse_dem_law_scan
+    <tag>.csv (``LAW_SCAN_COLUMNS``)."""
+    rows, params, wall, reused = [], {}, 0.0, []
+    for slug, variant, config in variants:
+        record = run_config(config, f"scan_{dem.run_id}_{slug}", reuse)
+        if record.get("reused"):
+            reused.append(slug)
+        wall += record["wall_time_s"]
+        params[slug] = config.describe()
+        final = record["final"].segments
+        row = dem_comparison.comparison_row(dem, config, record, max_height(final),
+                                            collapsed_area(config, final))
+        rows.append({**row, "variant": variant,
+                     "tensile_strength_Pa": config.rheology.regularisation.tensile_strength})
+    if MPI.COMM_WORLD.rank == 0:
+        write_result(Path(results) / f"collapse_dem_law_scan{tag}.csv", rows, LAW_SCAN_COLUMNS,
+                     params, wall, law_file=str(law_file), dem_run=dem.run_id,
+                     reused_continuum_runs=reused)
     return rows
 
 

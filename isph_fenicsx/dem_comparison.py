@@ -37,12 +37,18 @@ Fronts, two definitions, runout (L - L0) / L0 with each:
   counts in neither.
 Cohesion number: c / (rho_bulk g H0) (the Co of Abramian, Staron & Lagree 2020, with the bulk
 density the column has).
+
+A law scan (``law_variant``, ``campaign.sim_law_scan``) runs one DEM column's continuum twin
+with the law changed: another cohesion, or a tensile strength (``rheology.Regularisation.
+tensile_strength``): ``apex`` for the Drucker-Prager apex c / mu_s, ``rumpf`` for the Rumpf
+stress sigma_R = phi Z_b F_cap / (pi d^2) of the law file (its ``rumpf_cohesion`` form,
+c = k sigma_R: sigma_R = c / k, the wet packing's tensile strength by Rumpf's estimate).
 """
 from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -220,6 +226,48 @@ def continuum_config(dem: DemCollapse, law_file: Path = Path(LAW_FILE),
         cells_per_metre=cells_per_metre, t_end=dem.final_time_s, output_times=outputs,
         progress=False, extra={"case": f"dem:{dem.run_id}", "saturation": dem.saturation,
                                "material": "DEM column of runs/collapse_dem"})
+
+
+def tensile_strength(name: str, config: CollapseConfig, law_file: Path) -> float:
+    """A tensile strength in Pa: a number, or ``apex`` (c / mu_s) or ``rumpf`` (c / k of the law
+    file's Rumpf form) of the configuration's law (module docstring)."""
+    if config.rheology.kind != "cohesive-mu-i":
+        raise ValueError(f"tensile strength {name!r}: the law {config.rheology.name} has no "
+                         "cohesion")
+    mu_s, cohesion = config.rheology.coefficients[0], config.rheology.coefficients[3]
+    if name == "apex":
+        return cohesion / mu_s
+    if name == "rumpf":
+        data = json.loads(Path(law_file).read_text())
+        if data.get("form") != "rumpf_cohesion":
+            raise ValueError(f"tensile strength 'rumpf': {law_file} is not of the form "
+                             f"rumpf_cohesion (its form: {data.get('form')!r})")
+        return cohesion / float(data["coefficients"]["k"]["value"])
+    try:
+        return float(name)
+    except ValueError:
+        raise ValueError(f"tensile strength {name!r}: not a number of Pa, 'apex' or "
+                         "'rumpf'") from None
+
+
+def law_variant(config: CollapseConfig, cohesion: float | None = None,
+                tensile_strength: float | None = None) -> CollapseConfig:
+    """``config`` with its cohesive law's cohesion replaced and/or a tensile strength given
+    (its mu(I) and the rest of its regularisation kept); the law's name says which."""
+    law = config.rheology
+    if law.kind != "cohesive-mu-i":
+        raise ValueError(f"the law {law.name} has no cohesion to change")
+    name, coefficients = law.name, law.coefficients
+    if cohesion is not None:
+        if not (math.isfinite(cohesion) and cohesion >= 0):
+            raise ValueError(f"cohesion {cohesion!r}: must be >= 0 (Pa)")
+        name, coefficients = f"{name} with c = {cohesion:g} Pa", (*coefficients[:3], cohesion)
+    regularisation = law.regularisation
+    if tensile_strength is not None:
+        regularisation = replace(regularisation, tensile_strength=tensile_strength)
+        name = f"{name} with sigma_t = {tensile_strength:g} Pa"
+    return replace(config, rheology=replace(law, name=name, coefficients=coefficients,
+                                            regularisation=regularisation))
 
 
 def cohesion_number(config: CollapseConfig, height: float) -> float:

@@ -189,6 +189,38 @@ def plot_dem_comparison(results: Path = RESULTS) -> list[Path]:
     return _save(fig, "collapse_dem_vs_continuum")
 
 
+def plot_law_scan(results: Path = RESULTS, tag: str = "") -> list[Path]:
+    """The continuum's final runout against the cohesion of its law for one DEM column
+    (results/collapse_dem_law_scan<tag>.csv): the cohesion variants (the cohesion kept in
+    tension), the tensile-strength variants at the law's cohesion, the DEM's runout, and the
+    cohesions below which a vertical face H0 high must fail by Culmann's wedge and may fail by
+    the Rankine crack (``dem_comparison.standing_face_heights``: a standing height is
+    proportional to c, so the critical cohesion is c H0 / height)."""
+    table = read_csv(require(results / f"collapse_dem_law_scan{tag}.csv", "make collapse-dem-law-scan"))
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    cohesion, runout = _floats(table, "cohesion_Pa"), _floats(table, "continuum_runout")
+    tension = np.array([r["tensile_strength_Pa"] != "" for r in table])
+    order = np.argsort(cohesion[~tension])
+    ax.plot(cohesion[~tension][order], runout[~tension][order], "o-", color="C3",
+            label="continuum, cohesion kept in tension")
+    for row in (r for r in table if r["tensile_strength_Pa"] != ""):
+        ax.scatter(float(row["cohesion_Pa"]), float(row["continuum_runout"]), marker="x", s=60,
+                   label=f"continuum, {row['variant']}", zorder=3)
+    first = table[0]
+    ax.axhline(float(first["dem_runout"]), color="k", label="DEM")
+    cohesive = next(r for r in table if float(r["cohesion_Pa"]) > 0)
+    for bound, style, name in (("high", ":", "must fail below (Culmann's wedge)"),
+                               ("low", "--", "may fail below (Rankine crack)")):
+        critical = (float(cohesive["cohesion_Pa"]) * float(cohesive["column_height_m"])
+                    / float(cohesive[f"standing_face_height_{bound}_m"]))
+        ax.axvline(critical, color="0.5", linestyle=style, label=f"c = {critical:.0f} Pa: {name}")
+    ax.set(xlabel="cohesion c of the continuum's law (Pa)", ylabel="final runout (L - L0) / L0",
+           title=f"{first['run_id']} at t = {float(first['time_tau']):.1f} tau")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return _save(fig, f"collapse_dem_law_scan{tag}")
+
+
 def _plot_cohesion_number(ax, table: list[dict]) -> None:
     """Every column's final runout (own fronts) against its cohesion number Co = c / (rho g H0),
     with the cohesion numbers above which a vertical face of height H0 may stand and surely

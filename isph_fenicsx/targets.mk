@@ -5,7 +5,7 @@ ISPH = $(PYTHON) -m isph_fenicsx
 ISPH_NICE = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 nice -n 10 $(ISPH)
 
 .PHONY: fig15 fig17 sim-fig15 sim-fig17 demo-collapse bench-collapse collapse-dem-vs-continuum \
-	collapse-runout-law fig-collapse-dem
+	collapse-runout-law fig-collapse-dem collapse-dem-law-scan fig-collapse-dem-law-scan
 
 ## fig15: Fig. 15 (dry column against the experiment) from results/fig15*.csv, seconds
 fig15:
@@ -38,6 +38,20 @@ collapse-runout-law:
 ## fig-collapse-dem: the DEM-continuum figure from results/collapse_dem_vs_continuum*.csv, seconds
 fig-collapse-dem:
 	$(ISPH) plot-dem-comparison
+
+## collapse-dem-law-scan: the wet a = 2, S = 20 % DEM column (the one that fails) beside its
+##        continuum twin with the law as fitted, other cohesions and tensile strengths (the
+##        Drucker-Prager apex, Rumpf's stress, 100 Pa); results/collapse_dem_law_scan.csv and the
+##        figure; about an hour of one core the first time, variants already run are read back
+##        (RERUN=1: run them all)
+LAW_SCAN_RUN = runs/collapse_dem/a2_S0.2_L40d_W4d_seed1_plugin
+collapse-dem-law-scan:
+	$(ISPH_NICE) sim-dem-law-scan --dem-run $(LAW_SCAN_RUN) --cohesions 200,180,160,120,80,40 \
+	  --tensile-strengths apex,rumpf,100 $(if $(RERUN),--rerun)
+
+## fig-collapse-dem-law-scan: the law scan's figure from results/collapse_dem_law_scan.csv, seconds
+fig-collapse-dem-law-scan:
+	$(ISPH) plot-dem-law-scan
 
 ## demo-collapse: a coarse, short Fig. 15 collapse end to end (about a minute)
 demo-collapse:

@@ -218,3 +218,80 @@ def test_a_frictionless_face_stands_between_two_and_four_c_over_rho_g(tmp_path, 
     dry = D.continuum_config(D.DemCollapse.read(dem_run(tmp_path / "dry", saturation=0.0)),
                              law_file)
     assert D.standing_face_heights(dry) == (0.0, 0.0)
+
+
+# --- the law scan (one DEM column, the continuum's law changed) ---------------------------------
+def test_a_law_scan_changes_only_what_it_names(tmp_path, law_file):
+    """The law as fitted first; each cohesion replaces c (tension kept); each tensile strength
+    keeps c and gives sigma_t: a number, the apex c / mu_s, Rumpf's c / k; the rest equal."""
+    from isph_fenicsx.campaign import law_scan_cases
+    rumpf = tmp_path / "rumpf.json"
+    rumpf.write_text(json.dumps({**LAW, "form": "rumpf_cohesion",
+                                 "coefficients": {**LAW["coefficients"], "k": {"value": 0.5}}}))
+    run = dem_run(tmp_path / "wet", saturation=0.2)
+    dem, variants = law_scan_cases(run, [100.0, 0.0], ["300", "apex", "rumpf"], rumpf)
+    assert [slug for slug, _, _ in variants] == ["law", "c100", "c0", "st300", "st676", "st500"]
+    fitted = variants[0][2]
+    assert fitted == D.continuum_config(dem, rumpf)
+    for slug, _, config in variants:
+        c = config.rheology.coefficients[3]
+        sigma_t = config.rheology.regularisation.tensile_strength
+        expected = {"law": (250.0, None), "c100": (100.0, None), "c0": (0.0, None),
+                    "st300": (250.0, 300.0), "st676": (250.0, 250.0 / 0.37),
+                    "st500": (250.0, 500.0)}[slug]
+        assert (c, sigma_t) == pytest.approx(expected), slug
+        assert config.rheology.coefficients[:3] == fitted.rheology.coefficients[:3]
+        assert replace(config, rheology=fitted.rheology) == fitted
+    with pytest.raises(ValueError, match="not of the form rumpf_cohesion"):
+        law_scan_cases(run, [], ["rumpf"], law_file)
+    with pytest.raises(ValueError, match="st250 are named twice"):
+        law_scan_cases(run, [], ["250", "250.2"], law_file)
+    with pytest.raises(ValueError, match="'soft': not a number"):
+        law_scan_cases(run, [], ["soft"], law_file)
+    with pytest.raises(ValueError, match="tensile_strength = -5"):
+        law_scan_cases(run, [], ["-5"], law_file)
+
+
+@pytest.mark.parametrize("args, named", [
+    (["--cohesions", "100,-1"], "-1 must be >= 0"),
+    (["--tensile-strengths", "soft"], "'soft'"),
+    (["--tensile-strengths", "0"], "tensile_strength = 0.0"),
+])
+def test_the_law_scan_command_refuses_bad_values_before_any_run(tmp_path, law_file, args, named):
+    run = dem_run(tmp_path / "wet", saturation=0.2)
+    before = sorted(p.name for p in (ROOT / "runs" / "collapse").glob("scan_*")) \
+        if (ROOT / "runs" / "collapse").is_dir() else []
+    proc = subprocess.run(["/usr/bin/python3", "-m", "isph_fenicsx", "sim-dem-law-scan",
+                           "--dem-run", str(run), "--law-file", str(law_file), "--tag",
+                           "_refused_test", *args], capture_output=True, text=True, cwd=tmp_path,
+                          env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0], proc.stderr
+    assert not (ROOT / "results" / "collapse_dem_law_scan_refused_test.csv").exists()
+    after = sorted(p.name for p in (ROOT / "runs" / "collapse").glob("scan_*")) \
+        if (ROOT / "runs" / "collapse").is_dir() else []
+    assert after == before
+
+
+def test_a_law_scan_writes_one_row_per_variant_beside_the_dem(tmp_path, law_file, monkeypatch):
+    """A few steps of a small wet column (the real solver): the law as fitted and c = 0 side by
+    side, each row naming its law; the same DEM numbers in every row."""
+    from isph_fenicsx import campaign
+    run = dem_run(tmp_path / "wet", saturation=0.2)
+    (run / "timeseries.csv").write_text("step,time_s,time_tau,runout\n1,0,0,0\n2,0.004,0.09,0\n")
+    monkeypatch.setattr(campaign, "RUNS", tmp_path / "runs")
+    dem, variants = campaign.law_scan_cases(run, [0.0], ["100"], law_file)
+    rows = campaign.sim_law_scan(dem, variants, law_file, results=tmp_path)
+    table = (tmp_path / "collapse_dem_law_scan.csv").read_text().splitlines()
+    assert table[0].split(",") == campaign.LAW_SCAN_COLUMNS and len(table) == 4
+    assert [r["variant"] for r in rows] == ["as fitted", "c = 0 Pa", "sigma_t = 100 Pa"]
+    assert [r["cohesion_Pa"] for r in rows] == pytest.approx([250.0, 0.0, 250.0])
+    assert [r["tensile_strength_Pa"] for r in rows] == [None, None, 100.0]
+    assert {r["dem_runout"] for r in rows} == {0.8}
+    assert all(np.isfinite(r["continuum_runout"]) for r in rows)
+    assert (tmp_path / "collapse_dem_law_scan.provenance.json").is_file()
+    from isph_fenicsx import plotting
+    monkeypatch.setattr(plotting, "FIGURES", tmp_path)
+    assert [p.name for p in plotting.plot_law_scan(results=tmp_path)] == [
+        "collapse_dem_law_scan.png", "collapse_dem_law_scan.pdf"]
