@@ -110,6 +110,7 @@ BUILT_BY = {
     "results/fig17.csv": "make sim-fig17",
     "results/collapse_dem_vs_continuum.csv": "make collapse-dem-vs-continuum",
     "results/collapse_runout_law.csv": "make collapse-runout-law",
+    "results/collapse_dem_law_scan.csv": "make collapse-dem-law-scan",
     "results/campaign_cost.csv":
         "/usr/bin/python3 -m postprocess.campaign_status --csv results/campaign_cost.csv",
     "results/bench_contact.csv": "make bench-contact",
@@ -129,7 +130,8 @@ FIGURES = {"fig6": "make fig6", "fig10": "make fig10", "fig11": "make fig11",
            "fig17": "make fig17", "fig15_variants": "make fig15",
            "fig17_mumax200": "make fig17", "cells": "make fig-cells", "true3d": "make true3d",
            "stress_collapse": "make stress-collapse",
-           "collapse_dem_vs_continuum": "make fig-collapse-dem"}
+           "collapse_dem_vs_continuum": "make fig-collapse-dem",
+           "collapse_dem_law_scan": "make fig-collapse-dem-law-scan"}
 
 
 class ReportError(Exception):
@@ -1206,6 +1208,7 @@ class Report:
                     *(ratio(r, suffix) for suffix in FRONTS)] for r in t.rows])
         figure(doc, inp, "collapse_dem_vs_continuum", "DEM collapses beside the continuum")
         self.standing_faces(t, ratio)
+        self.law_scan()
         dry = [r for r in t.rows if is_dry_rectangle(r)]
         aspect = sorted({num(r["aspect_ratio"]) for r in dry})
         missing = ", ".join(f"{a:g}" for a in DRY_RUNOUT_ASPECT_RATIOS if a not in aspect)
@@ -1250,9 +1253,10 @@ class Report:
         if not wet:
             return
         doc.p("The cohesive columns beside the heights below which a vertical face of their law "
-              "stands (a Mohr-Coulomb solid of cohesion c and friction atan(mu_s): the "
-              "soil-mechanics bounds for an unsupported vertical cut, the Rankine tension crack "
-              "below, Culmann's wedge above; `dem_comparison.standing_face_heights`):")
+              "stands (the law's Mohr-Coulomb equivalent in plane strain, sin(phi) = mu_s and "
+              "c' = c / cos(phi): the soil-mechanics bounds for an unsupported vertical cut, the "
+              "Rankine tension crack below, Culmann's wedge above; "
+              "`dem_comparison.standing_face_heights`):")
 
         def expected(r):
             h0 = num(r["column_height_m"])
@@ -1266,6 +1270,30 @@ class Report:
                     g(r["cohesion_Pa"], 3), g(r["column_height_m"], 3),
                     g(r["standing_face_height_low_m"], 3), g(r["standing_face_height_high_m"], 3),
                     expected(r), ratio(r, "")] for r in wet])
+
+    def law_scan(self):
+        """One DEM column beside its continuum twin with the law changed
+        (results/collapse_dem_law_scan.csv, ``campaign.sim_law_scan``)."""
+        inp, doc = self.inputs, self.doc
+        t = inp.csv("results/collapse_dem_law_scan.csv").need(
+            "run_id", "variant", "cohesion_Pa", "cohesion_number", "column_height_m",
+            "standing_face_height_high_m", "time_tau", "dem_runout", "continuum_runout",
+            "continuum_height_ratio")
+        first = t.rows[0]
+        cohesive = next(r for r in t.rows if num(r["cohesion_Pa"]) > 0)
+        critical = (num(cohesive["cohesion_Pa"]) * num(cohesive["column_height_m"])
+                    / num(cohesive["standing_face_height_high_m"]))
+        doc.p(f"The law scan ({code('results/collapse_dem_law_scan.csv')}, "
+              f"`make collapse-dem-law-scan`): the DEM column {code(first['run_id'])} "
+              f"(runout {g(first['dem_runout'], 3)} at {g(first['time_tau'], 2)} tau) beside its "
+              "continuum twin with the law as fitted and changed (a tensile strength sigma_t: "
+              "the cohesion lost from p = 0 to p = -sigma_t; `rheology.Regularisation`). Below "
+              f"c = {g(critical, 3)} Pa its face must fail (Culmann's wedge, the law's friction):")
+        doc.table(["law", "c (Pa)", "c / (rho g H0)", "continuum runout", "continuum H_f / H0"],
+                  [[r["variant"], g(r["cohesion_Pa"], 3), g(r["cohesion_number"], 2),
+                    g(r["continuum_runout"], 3), g(r["continuum_height_ratio"], 3)]
+                   for r in t.rows])
+        figure(doc, inp, "collapse_dem_law_scan", "the continuum's runout against its cohesion")
 
     # cost --------------------------------------------------------------------------------------
     def cost(self):
