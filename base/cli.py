@@ -59,19 +59,29 @@ def finite_number(text: str) -> float:
 
 
 def batch_lines(text: str) -> list[int]:
-    """yade-batch's line list ``2,3-5,8`` as line numbers (an argparse ``type``)."""
+    """yade-batch's line list ``2,3-5,8`` as line numbers, each >= 1 (an argparse ``type``)."""
     lines = []
     for part in text.split(","):
-        first, _, last = part.partition("-")
+        first, dash, last = part.partition("-")
         try:
-            span = range(int(first), int(last or first) + 1)
+            span = range(int(first), int(last if dash else first) + 1)
         except ValueError:
             span = range(0)
-        if not span:
+        if not span or span[0] < 1:
             where = repr(part) if part == text else f"{part!r} of {text!r}"
             raise argparse.ArgumentTypeError(f"{where} is not a line or a range (format 2,3-5,8)")
         lines += span
     return lines
+
+
+def selected_lines(rows: list[tuple[int, object]],
+                   lines: list[int] | None) -> tuple[list[tuple[int, object]], list[int]]:
+    """The ``(line, row)`` pairs of ``rows`` on ``lines`` (all of them when None), and the lines
+    of ``lines`` that hold no row."""
+    if lines is None:
+        return list(rows), []
+    held = {n for n, _ in rows}
+    return [(n, row) for n, row in rows if n in lines], sorted(set(lines) - held)
 
 
 def add_table_check(parser: argparse.ArgumentParser, what: str) -> None:
@@ -89,21 +99,27 @@ def one_run_main(label: str, errors: tuple[type[Exception], ...], table: Path | 
     """The exit status of a command line of one run (``yade_scripts.shear_cell``,
     ``yade_scripts.column_collapse``): with a ``table`` (its --check-table), every row validated
     as ``params`` (``TableParams.table_rows``), each not done yet of ``lines`` (default: every
-    line) checked runnable here (``check_runnable_unless_done``), and their count said; else
-    ``start()``, the run. 0; or 2 after
+    line; a line that holds no row, or none selected, is an error) checked runnable here
+    (``check_runnable_unless_done``), and their count said; else ``start()``, the run. 0; or 2
+    after
     ``<label>: error: <message>`` on stderr for one of ``errors`` (a bad value, a folder of another
     run or a damaged one, raised before any simulation); with ``fold``, the message's white space
     folded into single spaces."""
     try:
         if table:
             rows = list(params.table_rows(table))
-            selected = [(n, row) for n, row in rows if lines is None or n in lines]
+            selected, missing = selected_lines(rows, lines)
+            if missing or not selected:
+                raise params.error(f"--lines: line(s) {', '.join(map(str, missing or lines))} "
+                                   f"of {table} hold no row")
             for n, row in selected:
                 try:
                     check_runnable_unless_done(row)
                 except params.error as err:
                     raise params.error(f"table {table} line {n}: {err}") from None
             print(f"{table}: {len(rows)} rows, all valid; {len(selected)} selected")
+        elif lines is not None:
+            raise params.error("--lines selects the lines of --check-table; give the table")
         else:
             start()
     except errors as err:

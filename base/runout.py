@@ -29,3 +29,16 @@ def is_rectangle(row: dict) -> bool:
 def is_dry_rectangle(row: dict) -> bool:
     """A dry rectangular column of a comparison row."""
     return float(row["saturation"]) == 0.0 and is_rectangle(row)
+
+
+def critical_cohesions(row: dict) -> tuple[float, float] | None:
+    """The cohesions below which the column's face may fail (the Rankine bound) and must fail
+    (Culmann's wedge) for a comparison row of a cohesive law (numbers or CSV strings), else None:
+    a standing height is proportional to c, so each is c H0 / that height
+    (``isph_fenicsx.dem_comparison.standing_face_heights``)."""
+    cohesion = float(row["cohesion_Pa"])
+    if not cohesion > 0:
+        return None
+    height = float(row["column_height_m"])
+    return tuple(cohesion * height / float(row[f"standing_face_height_{bound}_m"])
+                 for bound in ("low", "high"))

@@ -1,7 +1,7 @@
 """The continuum beside one DEM collapse, finished or still running, with the law changed: a
 what-if, not a result (the comparison of results/ runs the law as fitted, on finished runs).
 Builds the column the comparison would (``dem_comparison.continuum_config``) from the run's
-folder, runs it to the DEM's last output into runs/collapse/whatif_<run id>[_c<PA>][_st<PA>]/
+folder, runs it to the DEM's last output into runs/collapse/whatif_<run id>_<variant>/
 and prints, every tenth DEM output and at the end, the DEM's runout beside the continuum's
 (own fronts). ``--cohesion`` replaces the law's cohesion (e.g. the cohesion the periodic cell
 measured at a lower stress); ``--tensile-strength`` gives it a tensile strength (``rheology.
@@ -69,20 +69,20 @@ def main(argv=None):
     p.add_argument("--cohesion", type=float, metavar="PA",
                    help="this cohesion in place of the law's (its mu(I) and regularisation kept)")
     p.add_argument("--tensile-strength", metavar="PA",
-                   help="the law's tensile strength in Pa, 'apex' (c / mu_s) or 'rumpf' (c / k)")
+                   help="the law's tensile strength in Pa, 'apex' (c / mu_s) or 'rumpf' (c / k), "
+                        "c the --cohesion given")
     args = p.parse_args(argv)
     finished = (args.dem_run / "summary.json").is_file()
     dem = dem_comparison.DemCollapse.read(args.dem_run) if finished else unfinished_dem(args.dem_run)
     config = dem_comparison.continuum_config(dem)
-    run_id = f"whatif_{dem.run_id}"
+    sigma_t = None
     if args.cohesion is not None:
         config = dem_comparison.law_variant(config, cohesion=args.cohesion)
-        run_id += f"_c{args.cohesion:g}"
-    if args.tensile_strength is not None:
+    if args.tensile_strength is not None:  # apex, rumpf: of the cohesion given
         sigma_t = dem_comparison.tensile_strength(args.tensile_strength, config,
                                                   Path(dem_comparison.LAW_FILE))
         config = dem_comparison.law_variant(config, tensile_strength=sigma_t)
-        run_id += f"_st{sigma_t:.0f}"
+    run_id = f"whatif_{dem.run_id}_{dem_comparison.variant_slug(args.cohesion, sigma_t)}"
     config.validate()
     record = campaign.run_config(config, run_id)
     L0, tau = dem.column_length_m, dem.time_scale_s

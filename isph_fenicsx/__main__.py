@@ -586,7 +586,7 @@ def main(argv=None) -> int:
                 print("\n".join(map(str, plotting.plot_dem_comparison())))
             elif args.command == "sim-dem-law-scan":
                 for slug, _, _ in variants:
-                    folders.claim(_run_folder(f"scan_{scanned.run_id}_{slug}"))
+                    folders.claim(_run_folder(campaign.law_scan_run_id(scanned.run_id, slug)))
                 campaign.run_config = _claiming_run_config(folders, run_config)
                 campaign.sim_law_scan(scanned, variants, args.law_file, args.tag,
                                       reuse=not args.rerun)

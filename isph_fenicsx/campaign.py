@@ -155,8 +155,8 @@ DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "dem_wet_law", "column_le
                "dem_height_ratio", "continuum_height_ratio", "dem_collapsed_area_m2",
                "continuum_collapsed_area_m2", "continuum_area_change_percent",
                "continuum_stopped_by", "cells_per_metre", "continuum_wall_time_s"]
-LAW_SCAN_COLUMNS = ["run_id", "variant", "column_height_m", "cohesion_Pa", "tensile_strength_Pa",
-                    "cohesion_number", "standing_face_height_low_m", "standing_face_height_high_m", "time_tau",
+LAW_SCAN_COLUMNS = ["run_id", "variant", "column_height_m", "cohesion_Pa",
+                    "tensile_strength_Pa", "cohesion_number", "standing_face_height_low_m", "standing_face_height_high_m", "time_tau",
                     "dem_runout", "continuum_runout", "continuum_over_dem", "dem_height_ratio",
                     "continuum_height_ratio", "continuum_stopped_by", "cells_per_metre",
                     "continuum_wall_time_s"]
@@ -189,6 +189,16 @@ def dem_comparison_cases(dem_runs: Path = DEM_RUNS, law_file: Path = REPO / dem_
     return out
 
 
+def _beside_dem(dem: dem_comparison.DemCollapse, config: CollapseConfig, run_id: str,
+                reuse: bool) -> tuple[dict, dict]:
+    """The continuum run of ``config`` in runs/collapse/<run_id>/ (``run_config``) and its row
+    of the comparison beside ``dem`` (``dem_comparison.comparison_row``)."""
+    record = run_config(config, run_id, reuse)
+    final = record["final"].segments
+    return record, dem_comparison.comparison_row(dem, config, record, max_height(final),
+                                                 collapsed_area(config, final))
+
+
 def sim_dem_comparison(comparison_cases: list[tuple], law_file: Path, dem_runs: Path,
                        results: Path = RESULTS, reuse: bool = True) -> list[dict]:
     """Each DEM collapse of ``dem_comparison_cases`` beside its continuum run (``dem_comparison``);
@@ -198,14 +208,13 @@ def sim_dem_comparison(comparison_cases: list[tuple], law_file: Path, dem_runs: 
     names those runs, and ``wall_time_s`` is the runs' own wall time, reused ones included."""
     rows, series, profiles, params, wall, reused = [], [], [], {}, 0.0, []
     for folder, dem, config in comparison_cases:
-        record = run_config(config, f"dem_{dem.run_id}", reuse)
+        record, row = _beside_dem(dem, config, f"dem_{dem.run_id}", reuse)
         if record.get("reused"):
             reused.append(dem.run_id)
         wall += record["wall_time_s"]
         params[dem.run_id] = config.describe()
+        rows.append(row)
         final = record["final"].segments
-        rows.append(dem_comparison.comparison_row(dem, config, record, max_height(final),
-                                                  collapsed_area(config, final)))
         dem_series = np.genfromtxt(folder / "timeseries.csv", delimiter=",", names=True)
         series += [{"run_id": dem.run_id, "source": "dem", "time_tau": t, "runout": r}
                    for t, r in zip(dem_series["time_tau"], dem_series["runout"])]
@@ -238,47 +247,51 @@ def sim_dem_comparison(comparison_cases: list[tuple], law_file: Path, dem_runs: 
     return rows
 
 
+def law_scan_run_id(dem_run_id: str, slug: str) -> str:
+    """The run folder (under runs/collapse/) of one variant of a law scan."""
+    return f"scan_{dem_run_id}_{slug}"
+
+
 def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: list[str],
                    law_file: Path = REPO / dem_comparison.LAW_FILE) -> tuple:
-    """(DemCollapse, [(slug, variant, CollapseConfig)]) of a law scan on one finished DEM
+    """(DemCollapse, [(slug, label, CollapseConfig)]) of a law scan on one finished DEM
     collapse (``dem_comparison.law_variant``): the law as fitted, each cohesion (Pa, the
     cohesion kept in tension), each tensile strength (``dem_comparison.tensile_strength``: Pa,
-    ``apex`` or ``rumpf``; the law's cohesion); each configuration validated, nothing runs."""
+    ``apex`` or ``rumpf``; the law's cohesion); two variants of one law are refused; each
+    configuration validated, nothing runs."""
     dem = dem_comparison.DemCollapse.read(Path(dem_run))
     fitted = dem_comparison.continuum_config(dem, law_file)
     variants = [("law", "as fitted", fitted)]
-    variants += [(f"c{c:g}", f"c = {c:g} Pa", dem_comparison.law_variant(fitted, cohesion=c))
-                 for c in cohesions]
+    variants += [(dem_comparison.variant_slug(cohesion=c), f"c = {c:g} Pa",
+                  dem_comparison.law_variant(fitted, cohesion=c)) for c in cohesions]
     for name in tensile_strengths:
         sigma = dem_comparison.tensile_strength(name, fitted, law_file)
-        label = f"sigma_t = {sigma:.0f} Pa" + ("" if name[:1].isdigit() else f" ({name})")
-        variants.append((f"st{sigma:.0f}", label,
+        label = f"sigma_t = {sigma:g} Pa" + (f" ({name})" if name in ("apex", "rumpf") else "")
+        variants.append((dem_comparison.variant_slug(tensile_strength=sigma), label,
                          dem_comparison.law_variant(fitted, tensile_strength=sigma)))
-    slugs = [slug for slug, _, _ in variants]
-    repeated = sorted({slug for slug in slugs if slugs.count(slug) > 1})
-    if repeated:
-        raise ValueError(f"law scan: the variants {', '.join(repeated)} are named twice")
-    for _, _, config in variants:
+    laws = {}
+    for i, (_, label, config) in enumerate(variants):
+        law = config.rheology
+        first = laws.setdefault((law.coefficients, law.regularisation), i)
+        if first != i:
+            raise ValueError(f"law scan: {label} is the law of {variants[first][1]} again")
         config.validate()
     return dem, variants
 
 
 def sim_law_scan(dem: dem_comparison.DemCollapse, variants: list[tuple], law_file: Path,
                  tag: str = "", results: Path = RESULTS, reuse: bool = True) -> list[dict]:
-    """Each variant of ``law_scan_cases`` run (runs/collapse/scan_<run id>_<slug>/, read back
+    """Each variant of ``law_scan_cases`` run (runs/collapse/``law_scan_run_id``/, read back
     as ``run_config`` says) beside the one DEM collapse; writes results/collapse_dem_law_scan
     <tag>.csv (``LAW_SCAN_COLUMNS``)."""
     rows, params, wall, reused = [], {}, 0.0, []
-    for slug, variant, config in variants:
-        record = run_config(config, f"scan_{dem.run_id}_{slug}", reuse)
+    for slug, label, config in variants:
+        record, row = _beside_dem(dem, config, law_scan_run_id(dem.run_id, slug), reuse)
         if record.get("reused"):
             reused.append(slug)
         wall += record["wall_time_s"]
         params[slug] = config.describe()
-        final = record["final"].segments
-        row = dem_comparison.comparison_row(dem, config, record, max_height(final),
-                                            collapsed_area(config, final))
-        rows.append({**row, "variant": variant,
+        rows.append({**row, "variant": label,
                      "tensile_strength_Pa": config.rheology.regularisation.tensile_strength})
     if MPI.COMM_WORLD.rank == 0:
         write_result(Path(results) / f"collapse_dem_law_scan{tag}.csv", rows, LAW_SCAN_COLUMNS,

@@ -230,24 +230,37 @@ def continuum_config(dem: DemCollapse, law_file: Path = Path(LAW_FILE),
 
 def tensile_strength(name: str, config: CollapseConfig, law_file: Path) -> float:
     """A tensile strength in Pa: a number, or ``apex`` (c / mu_s) or ``rumpf`` (c / k of the law
-    file's Rumpf form) of the configuration's law (module docstring)."""
-    if config.rheology.kind != "cohesive-mu-i":
-        raise ValueError(f"tensile strength {name!r}: the law {config.rheology.name} has no "
-                         "cohesion")
-    mu_s, cohesion = config.rheology.coefficients[0], config.rheology.coefficients[3]
+    file's Rumpf form) of the configuration's law (module docstring); refused for a law without
+    cohesion, where it would change nothing."""
+    law = config.rheology
+    if law.kind != "cohesive-mu-i" or not law.coefficients[3] > 0:
+        raise ValueError(f"tensile strength {name!r}: the law {law.name} has no cohesion")
+    mu_s, cohesion = law.coefficients[0], law.coefficients[3]
     if name == "apex":
+        if not mu_s > 0:
+            raise ValueError(f"tensile strength 'apex': the law {law.name} is frictionless "
+                             "(mu_s = 0), its cone has no apex")
         return cohesion / mu_s
     if name == "rumpf":
         data = json.loads(Path(law_file).read_text())
-        if data.get("form") != "rumpf_cohesion":
+        k = data.get("coefficients", {}).get("k", {}).get("value")
+        if data.get("form") != "rumpf_cohesion" or not (isinstance(k, (int, float)) and k > 0):
             raise ValueError(f"tensile strength 'rumpf': {law_file} is not of the form "
-                             f"rumpf_cohesion (its form: {data.get('form')!r})")
-        return cohesion / float(data["coefficients"]["k"]["value"])
+                             f"rumpf_cohesion with a coefficient k > 0 (its form: "
+                             f"{data.get('form')!r}, k = {k!r})")
+        return cohesion / k
     try:
         return float(name)
     except ValueError:
         raise ValueError(f"tensile strength {name!r}: not a number of Pa, 'apex' or "
                          "'rumpf'") from None
+
+
+def variant_slug(cohesion: float | None = None, tensile_strength: float | None = None) -> str:
+    """The run-id part of a law variant: ``c<Pa>``, ``st<Pa>``, both, or ``law`` (as fitted)."""
+    parts = ([f"c{cohesion:g}"] if cohesion is not None else []) + \
+        ([f"st{tensile_strength:g}"] if tensile_strength is not None else [])
+    return "_".join(parts) or "law"
 
 
 def law_variant(config: CollapseConfig, cohesion: float | None = None,
@@ -287,15 +300,18 @@ def standing_face_heights(config: CollapseConfig) -> tuple[float, float]:
     stands at least as high.
 
     The law's tau = c + mu p is the radius of the Mohr circle against its centre (the solver's
-    deviatoric stress (c + mu p) D / |D| in plane strain; the rheometer's tau_xy / sigma_yy with
+    deviatoric stress 2 (c + mu p) D / |gamma_dot|, |gamma_dot| = sqrt(2 D:D), whose in-plane
+    Mohr radius sqrt(tau:tau / 2) is c + mu p; the rheometer's tau_xy / sigma_yy with
     sigma_xx = sigma_yy), a Drucker-Prager law, which in plane strain is Mohr-Coulomb's
-    (sigma_1 - sigma_3) / 2 = c' cos(phi) + p sin(phi): sin(phi) = mu_s, c' = c / cos(phi)."""
+    (sigma_1 - sigma_3) / 2 = c' cos(phi) + p sin(phi): sin(phi) = mu_s, c' = c / cos(phi); the
+    bounds are then 2 and 4 c / (rho g (1 - mu_s)), infinite for mu_s >= 1. Both are limit
+    analysis of a material of full strength down to its apex: indicative for this solver's
+    incompressible, non-associated law, which by default keeps its cohesion in tension."""
     if config.rheology.kind != "cohesive-mu-i":
         return 0.0, 0.0
     mu_s, cohesion = config.rheology.coefficients[0], config.rheology.coefficients[3]
-    if not mu_s < 1.0:
-        raise ValueError(f"mu_s = {mu_s}: a Drucker-Prager law with mu_s >= 1 has no "
-                         "Mohr-Coulomb angle")
+    if not mu_s < 1.0:  # tan(pi/4 + phi/2) / cos(phi) = 1 / (1 - mu_s): any face stands
+        return math.inf, math.inf
     phi = math.asin(mu_s)
     scale = cohesion / math.cos(phi) / (config.granular_density * config.gravity) * math.tan(
         math.pi / 4 + phi / 2)

@@ -16,8 +16,8 @@ from matplotlib.collections import LineCollection
 
 from base.figures import save_figure
 from base.provenance import require
-from base.runout import (FRONTS, WIDE_CHANNEL_EXPONENT, WIDE_CHANNEL_SOURCE, is_dry_rectangle,
-                         is_rectangle)
+from base.runout import (FRONTS, WIDE_CHANNEL_EXPONENT, WIDE_CHANNEL_SOURCE, critical_cohesions,
+                         is_dry_rectangle, is_rectangle)
 from base.targets import DRY_RUNOUT_TOLERANCE
 
 from . import cases, dem_comparison
@@ -208,11 +208,10 @@ def plot_law_scan(results: Path = RESULTS, tag: str = "") -> list[Path]:
                    label=f"continuum, {row['variant']}", zorder=3)
     first = table[0]
     ax.axhline(float(first["dem_runout"]), color="k", label="DEM")
-    cohesive = next(r for r in table if float(r["cohesion_Pa"]) > 0)
-    for bound, style, name in (("high", ":", "must fail below (Culmann's wedge)"),
-                               ("low", "--", "may fail below (Rankine crack)")):
-        critical = (float(cohesive["cohesion_Pa"]) * float(cohesive["column_height_m"])
-                    / float(cohesive[f"standing_face_height_{bound}_m"]))
+    bounds = next(filter(None, map(critical_cohesions, table)), None)
+    for critical, style, name in zip(bounds or (), ("--", ":"),
+                                     ("may fail below (Rankine crack)",
+                                      "must fail below (Culmann's wedge)")):
         ax.axvline(critical, color="0.5", linestyle=style, label=f"c = {critical:.0f} Pa: {name}")
     ax.set(xlabel="cohesion c of the continuum's law (Pa)", ylabel="final runout (L - L0) / L0",
            title=f"{first['run_id']} at t = {float(first['time_tau']):.1f} tau")

@@ -36,10 +36,11 @@ Regularisation (static zones and vanishing pressure), applied identically to eve
 * tension (p < 0), where no law was measured: by default a cohesive law keeps its whole cohesion,
   its yield stress c + mu p_min. With a tensile strength sigma_t (``tensile_strength``, Pa) the
   cohesion is lost linearly in tension, c (1 + p / sigma_t) for -sigma_t < p < 0 and none below
-  -sigma_t (a tension cut-off: a material that cracks). sigma_t = c / mu_s makes the yield
-  stress the Drucker-Prager cone's c + mu_s p down to its apex; a smaller sigma_t is a tension
-  cut-off, which lowers a cohesive face's critical height from Culmann's bound towards
-  Rankine's (``dem_comparison.standing_face_heights``);
+  -sigma_t (a tension cut-off: a material that cracks), the friction term mu p_min kept (a few
+  Pa). sigma_t = c / mu_s makes the yield stress the Drucker-Prager cone's c + mu_s p down to
+  its apex; a smaller sigma_t cuts the cone off, which lowers a cohesive face's critical height
+  from Culmann's bound towards Rankine's (``dem_comparison.standing_face_heights``); a larger
+  one lies above the cone. Only a cohesive law takes one;
 * the viscosity is clipped to [0, mu_max]: a static zone is a very viscous, slowly creeping fluid;
 * optionally (``inertia_min`` > 0) I is floored at inertia_min: the law is not extrapolated below
   the smallest inertia number it was fitted at, which gives each law its own static viscosity
@@ -72,7 +73,8 @@ class RheologyError(ValueError):
 
 @dataclass(frozen=True)
 class Regularisation:
-    """Floors and cap that keep the viscosity finite (see the module docstring)."""
+    """Floors and cap that keep the viscosity finite, and the treatment of tension (see the
+    module docstring)."""
 
     gamma_dot_min: float = 1e-3  # 1/s
     p_min: float = 10.0          # Pa
@@ -91,7 +93,7 @@ class Regularisation:
         if sigma_t is not None and not (math.isfinite(sigma_t) and sigma_t > 0):
             raise RheologyError(f"regularisation tensile_strength = {sigma_t!r} must be > 0 (Pa)")
 
-    def cohesion_in_tension(self, cohesion: float, pressure):
+    def cohesion_at(self, cohesion: float, pressure):
         """The cohesion c at the pressure p (Pa, numpy array): c, or with a tensile strength
         sigma_t, c clip(1 + p / sigma_t, 0, 1) (the module docstring)."""
         p = np.asarray(pressure, dtype=float)
@@ -147,6 +149,9 @@ class Rheology:
             if self.kind == "cohesive-mu-i" and not self.coefficients[3] >= 0:
                 raise RheologyError(f"rheology {self.name}: need a cohesion c >= 0 (Pa), got "
                                     f"{self.coefficients[3]}")
+        if self.regularisation.tensile_strength is not None and self.kind != "cohesive-mu-i":
+            raise RheologyError(f"rheology {self.name}: a tensile strength applies to a cohesive "
+                                f"law only (this one is {self.kind})")
 
     def with_grains(self, diameter_m: float, density_kg_m3: float) -> "Rheology":
         return replace(self, grain_diameter_m=diameter_m, grain_density_kg_m3=density_kg_m3)
@@ -171,7 +176,7 @@ class Rheology:
             mu = a * inertia ** (-b)
         else:
             mu_s, mu_2, i0 = self.coefficients[:3]
-            cohesion = reg.cohesion_in_tension(self.coefficients[3], pressure) \
+            cohesion = reg.cohesion_at(self.coefficients[3], pressure) \
                 if self.kind == "cohesive-mu-i" else 0.0
             friction = mu_s + (mu_2 - mu_s) / (i0 / inertia + 1.0)
             gd = np.sqrt(np.asarray(gamma_dot, dtype=float) ** 2 + reg.gamma_dot_min ** 2)

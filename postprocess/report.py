@@ -29,8 +29,8 @@ from pathlib import Path
 from base.paper import PAPER_NORMAL_STRESS_PA, PAPER_POWER_LAWS, PAPER_SATURATIONS, paper_law_key
 from base.paper import paper_viscosity
 from base.saturation import S_CRIT
-from base.runout import (FRONTS, WIDE_CHANNEL_EXPONENT, WIDE_CHANNEL_SOURCE, is_dry_rectangle,
-                         is_rectangle)
+from base.runout import (FRONTS, WIDE_CHANNEL_EXPONENT, WIDE_CHANNEL_SOURCE, critical_cohesions,
+                         is_dry_rectangle, is_rectangle)
 from base.targets import DRY_RUNOUT_ASPECT_RATIOS, DRY_RUNOUT_FRONT, DRY_RUNOUT_TOLERANCE
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -1277,18 +1277,18 @@ class Report:
         inp, doc = self.inputs, self.doc
         t = inp.csv("results/collapse_dem_law_scan.csv").need(
             "run_id", "variant", "cohesion_Pa", "cohesion_number", "column_height_m",
-            "standing_face_height_high_m", "time_tau", "dem_runout", "continuum_runout",
-            "continuum_height_ratio")
+            "standing_face_height_low_m", "standing_face_height_high_m", "time_tau",
+            "dem_runout", "continuum_runout", "continuum_height_ratio")
         first = t.rows[0]
-        cohesive = next(r for r in t.rows if num(r["cohesion_Pa"]) > 0)
-        critical = (num(cohesive["cohesion_Pa"]) * num(cohesive["column_height_m"])
-                    / num(cohesive["standing_face_height_high_m"]))
+        bounds = next(filter(None, map(critical_cohesions, t.rows)), None)
+        limit = ("" if bounds is None else f" Below c = {g(bounds[1], 3)} Pa its face must fail "
+                 f"(Culmann's wedge with the law's friction), below {g(bounds[0], 3)} Pa it may "
+                 "(the Rankine crack).")
         doc.p(f"The law scan ({code('results/collapse_dem_law_scan.csv')}, "
               f"`make collapse-dem-law-scan`): the DEM column {code(first['run_id'])} "
               f"(runout {g(first['dem_runout'], 3)} at {g(first['time_tau'], 2)} tau) beside its "
               "continuum twin with the law as fitted and changed (a tensile strength sigma_t: "
-              "the cohesion lost from p = 0 to p = -sigma_t; `rheology.Regularisation`). Below "
-              f"c = {g(critical, 3)} Pa its face must fail (Culmann's wedge, the law's friction):")
+              "the cohesion lost from p = 0 to p = -sigma_t; `rheology.Regularisation`)." + limit)
         doc.table(["law", "c (Pa)", "c / (rho g H0)", "continuum runout", "continuum H_f / H0"],
                   [[r["variant"], g(r["cohesion_Pa"], 3), g(r["cohesion_number"], 2),
                     g(r["continuum_runout"], 3), g(r["continuum_height_ratio"], 3)]

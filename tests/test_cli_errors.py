@@ -249,7 +249,7 @@ def test_batch_with_an_invalid_row_stops_before_yade_batch(tmp_path):
 
 
 # --- the table commands' line lists (yade-batch's format) ---------------------------------------
-@pytest.mark.parametrize("lines", ["5-3", "x", "2,", "3--4"])
+@pytest.mark.parametrize("lines", ["5-3", "x", "2,", "3--4", "3-", "0", "0-2"])
 @pytest.mark.parametrize("command", [
     ("yade_scripts.campaign", "yade_scripts.campaign", "yade_scripts/tables/fig12.table"),
     ("yade_scripts.column_collapse", "column_collapse", "--check-table",
@@ -260,6 +260,20 @@ def test_a_bad_line_list_is_refused_naming_it(tmp_path, command, lines):
     proc = cli(module, *(str(ROOT / a) if a.endswith(".table") else a for a in args),
                "--lines", lines, cwd=tmp_path)
     assert_refused(proc, f"{lines!r}", f"{label}: error: ")
+    assert files_under(tmp_path) == []
+
+
+@pytest.mark.parametrize("args, named", [
+    (["--check-table", "yade_scripts/collapse/collapse_dem.table", "--lines", "10,99"],
+     "line(s) 99 of"),
+    (["--check-table", "yade_scripts/collapse/collapse_dem.table", "--lines", "1-3"],
+     "line(s) 1, 2, 3 of"),  # the comments and the heading
+    (["--lines", "10"], "--lines selects the lines of --check-table"),
+])
+def test_a_line_list_that_selects_no_row_or_no_table_is_refused(tmp_path, args, named):
+    args = [str(ROOT / a) if a.endswith(".table") else a for a in args]
+    proc = cli("yade_scripts.column_collapse", *args, cwd=tmp_path)
+    assert_refused(proc, named, "column_collapse: error: ")
     assert files_under(tmp_path) == []
 
 

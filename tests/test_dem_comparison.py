@@ -205,16 +205,18 @@ def test_a_frictionless_face_stands_between_two_and_four_c_over_rho_g(tmp_path, 
     """Without friction (mu_s = 0, tan(pi/4) = 1) the vertical-cut bounds are 2 c / (rho g)
     (the tension crack) and 4 c / (rho g) (Culmann); friction raises both by
     tan(pi/4 + phi/2) / cos(phi), phi = asin(mu_s) (the law's Mohr-Coulomb angle in plane
-    strain); no cohesion, no standing face."""
+    strain); a law of mu_s >= 1 stands at any height; no cohesion, no standing face."""
     wet = D.continuum_config(D.DemCollapse.read(dem_run(tmp_path / "wet", saturation=0.2)),
                              law_file)
     weight = wet.granular_density * wet.gravity
     frictionless = replace(wet, rheology=replace(wet.rheology, coefficients=(0.0, 0.7, 0.3, 250.0)))
     assert D.standing_face_heights(frictionless) == pytest.approx((500.0 / weight, 1000.0 / weight))
     low, high = D.standing_face_heights(wet)
-    phi = math.asin(0.37)
-    passive = math.tan(math.pi / 4 + phi / 2) / math.cos(phi)
-    assert (low, high) == pytest.approx((500.0 / weight * passive, 1000.0 / weight * passive))
+    # the Drucker-Prager law's Mohr-Coulomb bounds in closed form: tan(pi/4 + phi/2) / cos(phi)
+    # = 1 / (1 - sin(phi)) with sin(phi) = mu_s
+    assert (low, high) == pytest.approx((500.0 / weight / (1 - 0.37), 1000.0 / weight / (1 - 0.37)))
+    steep = replace(wet, rheology=replace(wet.rheology, coefficients=(1.0, 1.2, 0.3, 250.0)))
+    assert D.standing_face_heights(steep) == (math.inf, math.inf)  # any face stands
     dry = D.continuum_config(D.DemCollapse.read(dem_run(tmp_path / "dry", saturation=0.0)),
                              law_file)
     assert D.standing_face_heights(dry) == (0.0, 0.0)
@@ -223,33 +225,52 @@ def test_a_frictionless_face_stands_between_two_and_four_c_over_rho_g(tmp_path, 
 # --- the law scan (one DEM column, the continuum's law changed) ---------------------------------
 def test_a_law_scan_changes_only_what_it_names(tmp_path, law_file):
     """The law as fitted first; each cohesion replaces c (tension kept); each tensile strength
-    keeps c and gives sigma_t: a number, the apex c / mu_s, Rumpf's c / k; the rest equal."""
+    keeps c and gives sigma_t: a number, the apex c / mu_s, Rumpf's c / k; the rest equal; a
+    variant that is another's law, or that changes nothing, is refused."""
     from isph_fenicsx.campaign import law_scan_cases
     rumpf = tmp_path / "rumpf.json"
     rumpf.write_text(json.dumps({**LAW, "form": "rumpf_cohesion",
                                  "coefficients": {**LAW["coefficients"], "k": {"value": 0.5}}}))
     run = dem_run(tmp_path / "wet", saturation=0.2)
     dem, variants = law_scan_cases(run, [100.0, 0.0], ["300", "apex", "rumpf"], rumpf)
-    assert [slug for slug, _, _ in variants] == ["law", "c100", "c0", "st300", "st676", "st500"]
+    apex = 250.0 / 0.37
+    assert [slug for slug, _, _ in variants] == ["law", "c100", "c0", "st300", f"st{apex:g}",
+                                                 "st500"]
+    assert [label for _, label, _ in variants][-2:] == [f"sigma_t = {apex:g} Pa (apex)",
+                                                        "sigma_t = 500 Pa (rumpf)"]
     fitted = variants[0][2]
     assert fitted == D.continuum_config(dem, rumpf)
-    for slug, _, config in variants:
-        c = config.rheology.coefficients[3]
-        sigma_t = config.rheology.regularisation.tensile_strength
-        expected = {"law": (250.0, None), "c100": (100.0, None), "c0": (0.0, None),
-                    "st300": (250.0, 300.0), "st676": (250.0, 250.0 / 0.37),
-                    "st500": (250.0, 500.0)}[slug]
-        assert (c, sigma_t) == pytest.approx(expected), slug
+    expected = [(250.0, None), (100.0, None), (0.0, None), (250.0, 300.0), (250.0, apex),
+                (250.0, 500.0)]
+    for (slug, _, config), (c, sigma_t) in zip(variants, expected):
+        assert config.rheology.coefficients[3] == pytest.approx(c), slug
+        assert config.rheology.regularisation.tensile_strength == pytest.approx(sigma_t), slug
         assert config.rheology.coefficients[:3] == fitted.rheology.coefficients[:3]
         assert replace(config, rheology=fitted.rheology) == fitted
-    with pytest.raises(ValueError, match="not of the form rumpf_cohesion"):
-        law_scan_cases(run, [], ["rumpf"], law_file)
-    with pytest.raises(ValueError, match="st250 are named twice"):
-        law_scan_cases(run, [], ["250", "250.2"], law_file)
-    with pytest.raises(ValueError, match="'soft': not a number"):
-        law_scan_cases(run, [], ["soft"], law_file)
-    with pytest.raises(ValueError, match="tensile_strength = -5"):
-        law_scan_cases(run, [], ["-5"], law_file)
+    refused = [
+        ([], ["rumpf"], law_file, "not of the form rumpf_cohesion"),  # no k
+        ([], ["250", "250.0"], law_file, "sigma_t = 250 Pa is the law of sigma_t = 250 Pa again"),
+        ([], ["soft"], law_file, "'soft': not a number"),
+        ([], ["-5"], law_file, "tensile_strength = -5"),
+    ]
+    for cohesions, strengths, law, message in refused:
+        with pytest.raises(ValueError, match=message):
+            law_scan_cases(run, cohesions, strengths, law)
+    rumpf.write_text(json.dumps({**LAW, "form": "rumpf_cohesion",
+                                 "coefficients": {**LAW["coefficients"], "k": {"value": 0.0}}}))
+    with pytest.raises(ValueError, match="k = 0.0"):
+        law_scan_cases(run, [], ["rumpf"], rumpf)
+    frictionless = tmp_path / "frictionless.json"
+    frictionless.write_text(json.dumps({**LAW, "coefficients": {
+        **LAW["coefficients"], "mu_s": {"value": 0.0}}}))
+    with pytest.raises(ValueError, match="frictionless"):
+        law_scan_cases(run, [], ["apex"], frictionless)
+    dry = dem_run(tmp_path / "dry", saturation=0.0)
+    for strengths in (["100"], ["apex"]):
+        with pytest.raises(ValueError, match="has no cohesion"):
+            law_scan_cases(dry, [], strengths, law_file)
+    with pytest.raises(ValueError, match="c = 0 Pa is the law of as fitted again"):
+        law_scan_cases(dry, [0.0], [], law_file)
 
 
 @pytest.mark.parametrize("args, named", [
@@ -257,21 +278,22 @@ def test_a_law_scan_changes_only_what_it_names(tmp_path, law_file):
     (["--tensile-strengths", "soft"], "'soft'"),
     (["--tensile-strengths", "0"], "tensile_strength = 0.0"),
 ])
-def test_the_law_scan_command_refuses_bad_values_before_any_run(tmp_path, law_file, args, named):
+def test_the_law_scan_command_refuses_bad_values_before_any_run(tmp_path, law_file, args, named,
+                                                                monkeypatch, capsys):
+    from isph_fenicsx import __main__ as isph_main, campaign
     run = dem_run(tmp_path / "wet", saturation=0.2)
-    before = sorted(p.name for p in (ROOT / "runs" / "collapse").glob("scan_*")) \
-        if (ROOT / "runs" / "collapse").is_dir() else []
-    proc = subprocess.run(["/usr/bin/python3", "-m", "isph_fenicsx", "sim-dem-law-scan",
-                           "--dem-run", str(run), "--law-file", str(law_file), "--tag",
-                           "_refused_test", *args], capture_output=True, text=True, cwd=tmp_path,
-                          env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}, timeout=120)
-    assert proc.returncode == 2, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and named in lines[0], proc.stderr
-    assert not (ROOT / "results" / "collapse_dem_law_scan_refused_test.csv").exists()
-    after = sorted(p.name for p in (ROOT / "runs" / "collapse").glob("scan_*")) \
-        if (ROOT / "runs" / "collapse").is_dir() else []
-    assert after == before
+    monkeypatch.setattr(campaign, "RUNS", tmp_path / "runs")
+    monkeypatch.setattr(campaign, "RESULTS", tmp_path / "results")
+    monkeypatch.setattr(campaign, "run_config", None)  # a run would fail loudly
+    try:
+        status = isph_main.main(["sim-dem-law-scan", "--dem-run", str(run), "--law-file",
+                                 str(law_file), *args])
+    except SystemExit as stop:  # argparse's refusals
+        status = stop.code
+    assert status == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0], lines
+    assert not (tmp_path / "runs").exists() and not (tmp_path / "results").exists()
 
 
 def test_a_law_scan_writes_one_row_per_variant_beside_the_dem(tmp_path, law_file, monkeypatch):

@@ -86,6 +86,7 @@ def test_eq26_bulk_density_of_table1_sand():
     (["run", "--domain", "1,1"], "--domain applies to --column or --trapezoid only"),
     (["run", "--column", "0.2,0.1", "--material", "nope"], "unknown material 'nope'"),
     (["run", "--tensile-strength", "0"], "tensile_strength = 0.0 must be > 0"),
+    (["run", "--tensile-strength", "100"], "applies to a cohesive law only"),
 ])
 def test_cli_rejects_bad_input_with_status_2(args, message):
     proc = subprocess.run([sys.executable, "-m", "isph_fenicsx", *args], capture_output=True,
@@ -121,12 +122,12 @@ def test_a_tensile_strength_takes_the_cohesion_away_linearly_in_tension():
                                atol=1e-6)
     assert cut.describe()["tensile_strength"] == sigma_t
     assert "tensile_strength" not in kept.describe()  # as the records made before it say
-    friction = parse_rheology("mu-i:0.36,0.9,0.75", 1e-3, 2660.0)
-    np.testing.assert_array_equal(friction.with_regularisation(cut).viscosity(slow, p),
-                                  friction.with_regularisation(kept).viscosity(slow, p))
     for bad in (0.0, -1.0, float("nan"), float("inf")):
         with pytest.raises(RheologyError, match="tensile_strength"):
             Regularisation(tensile_strength=bad)
+    for frictional in ("mu-i:0.36,0.9,0.75", "paper-dry"):  # nothing to lose in tension
+        with pytest.raises(RheologyError, match="applies to a cohesive law only"):
+            parse_rheology(frictional).with_regularisation(cut)
 
 
 def test_law_of_the_saturation_from_the_project_file(tmp_path):

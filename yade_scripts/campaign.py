@@ -71,7 +71,7 @@ from dataclasses import replace
 from pathlib import Path
 from statistics import median
 
-from base.cli import OneLineParser, batch_lines
+from base.cli import OneLineParser, batch_lines, selected_lines
 from base import run_folder
 from base.run_params import DEFAULTS, RunParams, RunParamsError, read_table
 from base.saturation import S_CRIT
@@ -266,13 +266,10 @@ def table_rows(table: Path, lines: list[int] | None,
     numbered = [(n, cols) for n, cols in numbered if cols]
     heading = numbered[0][1]
     described = "description" in heading
-    data = numbered[1:]
-    wanted = set(lines) if lines else None
-    missing = sorted(wanted - {n for n, _ in data}) if wanted else []
+    data = [(n, (cols, p)) for (n, cols), p in zip(numbered[1:], params)]
+    chosen, missing = selected_lines(data, lines)
     rows: dict[Path, Row] = {}
-    for (n, cols), p in zip(data, params):
-        if wanted is not None and n not in wanted:
-            continue
+    for n, (cols, p) in chosen:
         folder = Path(out_dir) if out_dir else Path(p.out_dir)
         p = replace(p, out_dir=str(folder.resolve()))
         try:

@@ -2,7 +2,7 @@
 
     /usr/bin/python3 -m yade_scripts.column_collapse --aspect-ratio 0.5 --saturation 0.1
         [--column-length-d 40] [--width-d 4] [--seed 1] [--out-dir runs/collapse_dem]
-    /usr/bin/python3 -m yade_scripts.column_collapse --check-table TABLE
+    /usr/bin/python3 -m yade_scripts.column_collapse --check-table TABLE [--lines LINES]
     make sim-collapse-dem     (yade-batch, one row of collapse_dem.table a run)
     make collapse-dem-quick   (a tiny column, about a minute)
 

@@ -3,7 +3,7 @@
     /usr/bin/python3 -m yade_scripts.shear_cell --saturation 0.1 --inertia-number 8e-3 [--case 2]
         [--n-z 1] [--normal-stress-Pa 1000] [--strain-limit 10] [--out-dir runs] [--seed 1]
     /usr/bin/python3 -m yade_scripts.shear_cell --cell periodic --n-grains 1000 --inertia-number 0.01
-    /usr/bin/python3 -m yade_scripts.shear_cell --check-table yade_scripts/tables/fig12.table
+    /usr/bin/python3 -m yade_scripts.shear_cell --check-table yade_scripts/tables/fig12.table [--lines 2-5]
     make batch TABLE=yade_scripts/tables/dry_sweep.table      (yade-batch, one row a run)
 
 Two cells: ``walls``, the paper's wall-driven shear cell (``wall_cell``), and ``periodic``, a
