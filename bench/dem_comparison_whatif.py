@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from base.cli import finite_number  # noqa: E402
 from isph_fenicsx import campaign, dem_comparison  # noqa: E402
 
 
@@ -66,7 +67,7 @@ def unfinished_dem(run_dir: Path) -> dem_comparison.DemCollapse:
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("dem_run", type=Path)
-    p.add_argument("--cohesion", type=float, metavar="PA",
+    p.add_argument("--cohesion", type=finite_number, metavar="PA",
                    help="this cohesion in place of the law's (its mu(I) and regularisation kept)")
     p.add_argument("--tensile-strength", metavar="PA",
                    help="the law's tensile strength in Pa, 'apex' (c / mu_s) or 'rumpf' (c / k), "

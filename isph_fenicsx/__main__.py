@@ -116,12 +116,8 @@ def _numbers(count: int, form: str):
 
 
 def _cohesions(text: str) -> list[float]:
-    """Cohesions in Pa, >= 0, separated by commas."""
-    values = [finite_number(part) for part in text.split(",")]
-    bad = [v for v in values if v < 0]
-    if bad:
-        raise argparse.ArgumentTypeError(f"{bad[0]:g} must be >= 0 (Pa)")
-    return values
+    """Cohesions in Pa separated by commas (each checked by the law it goes into)."""
+    return [finite_number(part) for part in text.split(",")]
 
 
 def _name(what: str, allow_empty: bool = False):

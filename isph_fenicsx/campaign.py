@@ -156,7 +156,8 @@ DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "dem_wet_law", "column_le
                "continuum_collapsed_area_m2", "continuum_area_change_percent",
                "continuum_stopped_by", "cells_per_metre", "continuum_wall_time_s"]
 LAW_SCAN_COLUMNS = ["run_id", "variant", "column_height_m", "cohesion_Pa",
-                    "tensile_strength_Pa", "cohesion_number", "standing_face_height_low_m", "standing_face_height_high_m", "time_tau",
+                    "tensile_strength_Pa", "cohesion_number", "standing_face_height_low_m",
+                    "standing_face_height_high_m", "time_tau",
                     "dem_runout", "continuum_runout", "continuum_over_dem", "dem_height_ratio",
                     "continuum_height_ratio", "continuum_stopped_by", "cells_per_metre",
                     "continuum_wall_time_s"]
@@ -266,7 +267,8 @@ def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: lis
                   dem_comparison.law_variant(fitted, cohesion=c)) for c in cohesions]
     for name in tensile_strengths:
         sigma = dem_comparison.tensile_strength(name, fitted, law_file)
-        label = f"sigma_t = {sigma:g} Pa" + (f" ({name})" if name in ("apex", "rumpf") else "")
+        named = name in dem_comparison.NAMED_TENSILE_STRENGTHS
+        label = f"sigma_t = {sigma:g} Pa" + (f" ({name})" if named else "")
         variants.append((dem_comparison.variant_slug(tensile_strength=sigma), label,
                          dem_comparison.law_variant(fitted, tensile_strength=sigma)))
     laws = {}

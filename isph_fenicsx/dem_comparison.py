@@ -228,6 +228,10 @@ def continuum_config(dem: DemCollapse, law_file: Path = Path(LAW_FILE),
                                "material": "DEM column of runs/collapse_dem"})
 
 
+NAMED_TENSILE_STRENGTHS = ("apex", "rumpf")
+"""The tensile strengths ``tensile_strength`` derives from the law (module docstring)."""
+
+
 def tensile_strength(name: str, config: CollapseConfig, law_file: Path) -> float:
     """A tensile strength in Pa: a number, or ``apex`` (c / mu_s) or ``rumpf`` (c / k of the law
     file's Rumpf form) of the configuration's law (module docstring); refused for a law without
@@ -252,8 +256,8 @@ def tensile_strength(name: str, config: CollapseConfig, law_file: Path) -> float
     try:
         return float(name)
     except ValueError:
-        raise ValueError(f"tensile strength {name!r}: not a number of Pa, 'apex' or "
-                         "'rumpf'") from None
+        raise ValueError(f"tensile strength {name!r}: not a number of Pa or one of "
+                         f"{', '.join(NAMED_TENSILE_STRENGTHS)}") from None
 
 
 def variant_slug(cohesion: float | None = None, tensile_strength: float | None = None) -> str:
@@ -271,9 +275,7 @@ def law_variant(config: CollapseConfig, cohesion: float | None = None,
     if law.kind != "cohesive-mu-i":
         raise ValueError(f"the law {law.name} has no cohesion to change")
     name, coefficients = law.name, law.coefficients
-    if cohesion is not None:
-        if not (math.isfinite(cohesion) and cohesion >= 0):
-            raise ValueError(f"cohesion {cohesion!r}: must be >= 0 (Pa)")
+    if cohesion is not None:  # its value checked by the law (Rheology)
         name, coefficients = f"{name} with c = {cohesion:g} Pa", (*coefficients[:3], cohesion)
     regularisation = law.regularisation
     if tensile_strength is not None:

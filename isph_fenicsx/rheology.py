@@ -94,20 +94,17 @@ class Regularisation:
             raise RheologyError(f"regularisation tensile_strength = {sigma_t!r} must be > 0 (Pa)")
 
     def cohesion_at(self, cohesion: float, pressure):
-        """The cohesion c at the pressure p (Pa, numpy array): c, or with a tensile strength
-        sigma_t, c clip(1 + p / sigma_t, 0, 1) (the module docstring)."""
-        p = np.asarray(pressure, dtype=float)
+        """The cohesion c at the pressure p (Pa, numpy array): c itself, or with a tensile
+        strength sigma_t, c clip(1 + p / sigma_t, 0, 1) per point (the module docstring)."""
         if self.tensile_strength is None:
-            return np.full_like(p, cohesion)
-        return cohesion * np.clip(1.0 + p / self.tensile_strength, 0.0, 1.0)
+            return cohesion
+        return cohesion * np.clip(1.0 + np.asarray(pressure, dtype=float) / self.tensile_strength,
+                                  0.0, 1.0)
 
     def describe(self) -> dict:
-        """The floors and cap; the tensile strength only when given (a record made before it
-        existed kept the cohesion in tension, as its absence says)."""
-        values = vars(self).copy()
-        if self.tensile_strength is None:
-            del values["tensile_strength"]
-        return values
+        """The settings given (an option left off, None, is not recorded: a record made before
+        it existed was made without it, as its absence says)."""
+        return {key: value for key, value in vars(self).items() if value is not None}
 
 
 @dataclass(frozen=True)

@@ -274,7 +274,7 @@ def test_a_law_scan_changes_only_what_it_names(tmp_path, law_file):
 
 
 @pytest.mark.parametrize("args, named", [
-    (["--cohesions", "100,-1"], "-1 must be >= 0"),
+    (["--cohesions", "100,-1"], "need a cohesion c >= 0 (Pa), got -1.0"),
     (["--tensile-strengths", "soft"], "'soft'"),
     (["--tensile-strengths", "0"], "tensile_strength = 0.0"),
 ])

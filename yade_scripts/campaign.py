@@ -326,8 +326,8 @@ def parse_cli(argv) -> argparse.Namespace:
                                   "process per row); rows done are skipped, interrupted rows "
                                   "resume from their checkpoints.")
     p.add_argument("table", type=Path, help="the yade-batch table")
-    p.add_argument("--lines", type=batch_lines, help="table lines to run, yade-batch's format 2,3-5,8 "
-                                   "(default: every row)")
+    p.add_argument("--lines", type=batch_lines,
+                   help="table lines to run, yade-batch's format 2,3-5,8 (default: every row)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS",
                        help="a running Dask scheduler, tcp://host:8786 (default: an embedded "
