@@ -6,7 +6,8 @@
 #   YADE_SRC=/path/to/yade-2023.02a-source [BUILD_DIR=/tmp/yade-constcap] sh capillary_law/plugin/build.sh
 #   export YADE_PREFIX=$BUILD_DIR/prefix      # then yade, yade-batch or /usr/bin/python3 as usual
 #
-# YADE_SRC: a YADE source tree at tag 2023.02a (only its headers are used: core/, lib/, pkg/).
+# YADE_SRC: a YADE source tree at tag 2023.02a, a release tarball or a git checkout (only its headers
+# are used: core/, lib/, pkg/).
 # Build dependencies (Debian 12): g++ libboost1.74-dev libboost-log1.74-dev libboost-python1.74-dev
 #   libeigen3-dev python3-dev libcgal-dev libgmp-dev libmpfr-dev libopenmpi-dev
 set -eu
@@ -15,8 +16,10 @@ BUILD_DIR=${BUILD_DIR:-/tmp/yade-constcap}
 YADE_LIB=/usr/lib/x86_64-linux-gnu/yade-double
 HERE=$(cd "$(dirname "$0")" && pwd)
 
-release=$(cat "$YADE_SRC/RELEASE" 2>/dev/null || true)
-[ "$release" = "2023.02a" ] || { echo "build.sh: $YADE_SRC/RELEASE says '$release', need 2023.02a" >&2; exit 2; }
+# A release tarball names its version in RELEASE; a git checkout of the tag has none, and its
+# ChangeLog opens with the heading "yade-2023.02a".
+release=$(cat "$YADE_SRC/RELEASE" 2>/dev/null || sed -n 's/^yade-//p' "$YADE_SRC/ChangeLog" 2>/dev/null | head -n 1)
+[ "$release" = "2023.02a" ] || { echo "build.sh: $YADE_SRC (RELEASE or ChangeLog) says '$release', need 2023.02a" >&2; exit 2; }
 installed=$(dpkg-query -W -f='${Version}' yade 2>/dev/null || true)
 [ "$installed" = "2023.02a-1" ] || { echo "build.sh: Debian yade is '$installed', need 2023.02a-1" >&2; exit 2; }
 
