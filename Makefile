@@ -17,7 +17,8 @@ JOBS ?= 2
         dry-sweep sim-dry-sweep campaign-fig11 campaign-fig12 campaign-fig13 campaign-true3d \
         campaign-periodic fig-cells sim-fig-cells fig11 fig12 fig13 sim-fig11 sim-fig12 \
         sim-fig13 table3 stress-collapse stiffness-check claims campaign-status true3d \
-        sim-true3d true3d-packing sim-true3d-packing seed-scatter long-strain check-runs report sim-rheology rheology
+        sim-true3d true3d-packing sim-true3d-packing seed-scatter long-strain check-runs report sim-rheology rheology \
+        sim-low-pressure cohesion-vs-stress
 
 ## help: list the targets
 help:
@@ -122,6 +123,17 @@ ifdef MATERIAL
 else
 	$(PYTHON) -m postprocess.saturation_law
 endif
+
+## sim-low-pressure: the periodic cell below the law's domain, dry and S = 20 % at 100 and 30 Pa
+##        (yade_scripts/tables/low_pressure.table, about an hour of one job); rows done skipped
+sim-low-pressure:
+	$(MAKE) batch TABLE=yade_scripts/tables/low_pressure.table
+
+## cohesion-vs-stress: the cohesion the periodic cell measures at S = 20 % from 30 Pa to 10 kPa
+##        (results/cohesion_vs_stress.csv, figures/cohesion_vs_stress.png) and the curve c(p)
+##        the collapse solver takes (results/cohesion_curve.json), from the committed runs, seconds
+cohesion-vs-stress:
+	$(PYTHON) -m postprocess.low_pressure
 
 ## campaign-status: rows done, started and to do per batch table, and the wall time spent
 campaign-status:

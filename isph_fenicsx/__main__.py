@@ -231,13 +231,16 @@ def _parser() -> argparse.ArgumentParser:
     scan = command("sim-dem-law-scan", "one DEM collapse beside its law changed",
                    "One finished DEM collapse beside the continuum run as sim-dem-comparison "
                    "runs it, with the law as fitted and changed: each of --cohesions, each of "
-                   "--tensile-strengths (dem_comparison.py, law scan), in runs/collapse/"
+                   "--tensile-strengths, --cohesion-curve (dem_comparison.py, law scan), in runs/collapse/"
                    "scan_<run id>_<variant>/ (read back as sim-dem-comparison does; --rerun: "
                    "always run); then results/collapse_dem_law_scan<tag>.csv.")
     scan.add_argument("--dem-run", type=Path, required=True, metavar="RUN_DIR",
                       help="the DEM collapse's run folder")
     scan.add_argument("--cohesions", type=_cohesions, default=[], metavar="PA,...",
                       help="cohesions in Pa in place of the law's (kept in tension)")
+    scan.add_argument("--cohesion-curve", type=Path, default=None, metavar="JSON",
+                      help="a variant whose cohesion follows the curve c(p) of this file "
+                           "(results/cohesion_curve.json: make cohesion-vs-stress)")
     scan.add_argument("--tensile-strengths", type=lambda text: text.split(","), default=[],
                       metavar="PA|apex|rumpf,...",
                       help="tensile strengths of the law: Pa, apex (c / mu_s), rumpf (the law "
@@ -542,7 +545,8 @@ def main(argv=None) -> int:
                                                            args.cells_per_height)  # every run of the command validated before the first starts
             elif args.command == "sim-dem-law-scan":
                 scanned, variants = campaign.law_scan_cases(args.dem_run, args.cohesions,
-                                                            args.tensile_strengths, args.law_file)
+                                                            args.tensile_strengths, args.law_file,
+                                                            args.cohesion_curve)
             elif args.command == "demo":
                 config, run_id = cases.fig15_config(cells_per_metre=100.0, t_end=0.1), "demo"
                 config.validate()

@@ -23,6 +23,7 @@ from base.provenance import require
 from base.runout import COMMON_FRONT_THICKNESS_D, is_dry_rectangle
 
 from . import cases, dem_comparison, runout_law
+from .rheology import read_cohesion_curve
 from .records import (REPO, SEGMENT_COLUMNS, read_csv, read_run_folder, segment_rows,
                       write_result, write_run_folder)
 from .solver import CollapseConfig, CollapseSolver, Snapshot, surface_height
@@ -156,13 +157,14 @@ DEM_COLUMNS = ["run_id", "aspect_ratio", "saturation", "dem_wet_law", "column_le
                "continuum_collapsed_area_m2", "continuum_area_change_percent",
                "continuum_stopped_by", "cells_per_metre", "continuum_wall_time_s"]
 LAW_SCAN_COLUMNS = ["run_id", "variant", "column_height_m", "cohesion_Pa",
-                    "tensile_strength_Pa", "cohesion_number", "standing_face_height_low_m",
+                    "tensile_strength_Pa", "cohesion_curve_Pa", "cohesion_number", "standing_face_height_low_m",
                     "standing_face_height_high_m", "time_tau",
                     "dem_runout", "continuum_runout", "continuum_over_dem", "dem_height_ratio",
                     "continuum_height_ratio", "continuum_stopped_by", "cells_per_metre",
                     "continuum_wall_time_s"]
 """results/collapse_dem_law_scan*.csv: the comparison's columns for one DEM column and each
-variant of the continuum's law (``tensile_strength_Pa`` empty: the cohesion kept in tension)."""
+variant of the continuum's law (``tensile_strength_Pa`` empty: the cohesion kept in tension;
+``cohesion_curve_Pa``, ``p:c`` pairs in Pa, empty: the constant ``cohesion_Pa``)."""
 DEM_SERIES_COLUMNS = ["run_id", "source", "time_tau", "runout"]
 DEM_PROFILE_COLUMNS = ["run_id", "source", "time_tau", "x_m", "h_m"]
 
@@ -254,17 +256,24 @@ def law_scan_run_id(dem_run_id: str, slug: str) -> str:
 
 
 def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: list[str],
-                   law_file: Path = REPO / dem_comparison.LAW_FILE) -> tuple:
+                   law_file: Path = REPO / dem_comparison.LAW_FILE,
+                   cohesion_curve_file: Path | None = None) -> tuple:
     """(DemCollapse, [(slug, label, CollapseConfig)]) of a law scan on one finished DEM
     collapse (``dem_comparison.law_variant``): the law as fitted, each cohesion (Pa, the
-    cohesion kept in tension), each tensile strength (``dem_comparison.tensile_strength``: Pa,
-    ``apex`` or ``rumpf``; the law's cohesion); two variants of one law are refused; each
-    configuration validated, nothing runs."""
+    cohesion kept in tension), the cohesion curve of ``cohesion_curve_file``
+    (``rheology.read_cohesion_curve``, at the column's saturation), each tensile strength
+    (``dem_comparison.tensile_strength``: Pa, ``apex`` or ``rumpf``; the law's cohesion); two
+    variants of one law are refused; each configuration validated, nothing runs."""
     dem = dem_comparison.DemCollapse.read(Path(dem_run))
     fitted = dem_comparison.continuum_config(dem, law_file)
     variants = [("law", "as fitted", fitted)]
     variants += [(dem_comparison.variant_slug(cohesion=c), f"c = {c:g} Pa",
                   dem_comparison.law_variant(fitted, cohesion=c)) for c in cohesions]
+    if cohesion_curve_file is not None:
+        curve = read_cohesion_curve(cohesion_curve_file, fitted.rheology.saturation)
+        variants.append((dem_comparison.variant_slug(cohesion_curve=True),
+                         f"c(p) of {Path(cohesion_curve_file).name}",
+                         dem_comparison.law_variant(fitted, cohesion_curve=curve)))
     for name in tensile_strengths:
         sigma = dem_comparison.tensile_strength(name, fitted, law_file)
         named = name in dem_comparison.NAMED_TENSILE_STRENGTHS
@@ -274,7 +283,7 @@ def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: lis
     laws = {}
     for i, (_, label, config) in enumerate(variants):
         law = config.rheology
-        first = laws.setdefault((law.coefficients, law.regularisation), i)
+        first = laws.setdefault((law.coefficients, law.regularisation, law.cohesion_curve), i)
         if first != i:
             raise ValueError(f"law scan: {label} is the law of {variants[first][1]} again")
         config.validate()
@@ -293,8 +302,10 @@ def sim_law_scan(dem: dem_comparison.DemCollapse, variants: list[tuple], law_fil
             reused.append(slug)
         wall += record["wall_time_s"]
         params[slug] = config.describe()
+        curve = config.rheology.cohesion_curve or ()
         rows.append({**row, "variant": label,
-                     "tensile_strength_Pa": config.rheology.regularisation.tensile_strength})
+                     "tensile_strength_Pa": config.rheology.regularisation.tensile_strength,
+                     "cohesion_curve_Pa": " ".join(f"{p:.4g}:{c:.4g}" for p, c in curve)})
     if MPI.COMM_WORLD.rank == 0:
         write_result(Path(results) / f"collapse_dem_law_scan{tag}.csv", rows, LAW_SCAN_COLUMNS,
                      params, wall, law_file=str(law_file), dem_run=dem.run_id,

@@ -42,7 +42,9 @@ A law scan (``law_variant``, ``campaign.sim_law_scan``) runs one DEM column's co
 with the law changed: another cohesion, or a tensile strength (``rheology.Regularisation.
 tensile_strength``): ``apex`` for the Drucker-Prager apex c / mu_s, ``rumpf`` for the Rumpf
 stress sigma_R = phi Z_b F_cap / (pi d^2) of the law file (its ``rumpf_cohesion`` form,
-c = k sigma_R: sigma_R = c / k, the wet packing's tensile strength by Rumpf's estimate).
+c = k sigma_R: sigma_R = c / k, the wet packing's tensile strength by Rumpf's estimate); or the
+cohesion curve the periodic cell measured below the law's domain (``rheology.Rheology.
+cohesion_curve``, results/cohesion_curve.json of ``postprocess.low_pressure``).
 """
 from __future__ import annotations
 
@@ -260,29 +262,43 @@ def tensile_strength(name: str, config: CollapseConfig, law_file: Path) -> float
                          f"{', '.join(NAMED_TENSILE_STRENGTHS)}") from None
 
 
-def variant_slug(cohesion: float | None = None, tensile_strength: float | None = None) -> str:
-    """The run-id part of a law variant: ``c<Pa>``, ``st<Pa>``, both, or ``law`` (as fitted)."""
+CURVE_SLUG = "cp"
+"""The run-id part of a variant whose cohesion follows a cohesion curve c(p)."""
+
+
+def variant_slug(cohesion: float | None = None, tensile_strength: float | None = None,
+                 cohesion_curve: bool = False) -> str:
+    """The run-id part of a law variant: ``c<Pa>``, ``cp`` (a cohesion curve), ``st<Pa>``, those
+    joined, or ``law`` (as fitted)."""
     parts = ([f"c{cohesion:g}"] if cohesion is not None else []) + \
+        ([CURVE_SLUG] if cohesion_curve else []) + \
         ([f"st{tensile_strength:g}"] if tensile_strength is not None else [])
     return "_".join(parts) or "law"
 
 
 def law_variant(config: CollapseConfig, cohesion: float | None = None,
-                tensile_strength: float | None = None) -> CollapseConfig:
-    """``config`` with its cohesive law's cohesion replaced and/or a tensile strength given
-    (its mu(I) and the rest of its regularisation kept); the law's name says which."""
+                tensile_strength: float | None = None,
+                cohesion_curve: tuple[tuple[float, float], ...] | None = None) -> CollapseConfig:
+    """``config`` with its cohesive law's cohesion replaced by a number or by a cohesion curve
+    c(p), and/or a tensile strength given (its mu(I) and the rest of its regularisation kept);
+    the law's name says which."""
     law = config.rheology
     if law.kind != "cohesive-mu-i":
         raise ValueError(f"the law {law.name} has no cohesion to change")
     name, coefficients = law.name, law.coefficients
     if cohesion is not None:  # its value checked by the law (Rheology)
         name, coefficients = f"{name} with c = {cohesion:g} Pa", (*coefficients[:3], cohesion)
+    if cohesion_curve is not None:
+        if cohesion is not None:
+            raise ValueError("a law variant takes a cohesion or a cohesion curve, not both")
+        name = f"{name} with c(p) = " + ", ".join(f"{c:.0f} Pa at {p:g} Pa" for p, c in cohesion_curve)
     regularisation = law.regularisation
     if tensile_strength is not None:
         regularisation = replace(regularisation, tensile_strength=tensile_strength)
         name = f"{name} with sigma_t = {tensile_strength:g} Pa"
     return replace(config, rheology=replace(law, name=name, coefficients=coefficients,
-                                            regularisation=regularisation))
+                                            regularisation=regularisation,
+                                            cohesion_curve=cohesion_curve or law.cohesion_curve))
 
 
 def cohesion_number(config: CollapseConfig, height: float) -> float:

@@ -192,17 +192,23 @@ def plot_dem_comparison(results: Path = RESULTS) -> list[Path]:
 def plot_law_scan(results: Path = RESULTS, tag: str = "") -> list[Path]:
     """The continuum's final runout against the cohesion of its law for one DEM column
     (results/collapse_dem_law_scan<tag>.csv): the cohesion variants (the cohesion kept in
-    tension), the tensile-strength variants at the law's cohesion, the DEM's runout, and the
+    tension), the tensile-strength variants at the law's cohesion, a cohesion curve c(p)'s
+    runout (a horizontal line: it has no one cohesion), the DEM's runout, and the
     cohesions below which a vertical face H0 high must fail by Culmann's wedge and may fail by
     the Rankine crack (``dem_comparison.standing_face_heights``: a standing height is
     proportional to c, so the critical cohesion is c H0 / height)."""
     table = read_csv(require(results / f"collapse_dem_law_scan{tag}.csv", "make collapse-dem-law-scan"))
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    curves = [r for r in table if r.get("cohesion_curve_Pa", "") != ""]  # absent before c(p)
+    table = [r for r in table if r not in curves]
     cohesion, runout = _floats(table, "cohesion_Pa"), _floats(table, "continuum_runout")
     tension = np.array([r["tensile_strength_Pa"] != "" for r in table])
     order = np.argsort(cohesion[~tension])
     ax.plot(cohesion[~tension][order], runout[~tension][order], "o-", color="C3",
             label="continuum, cohesion kept in tension")
+    for row in curves:
+        ax.axhline(float(row["continuum_runout"]), color="C2", linestyle="-.",
+                   label=f"continuum, c(p) = {row['cohesion_curve_Pa']} (p:c, Pa)")
     for row in (r for r in table if r["tensile_strength_Pa"] != ""):
         ax.scatter(float(row["cohesion_Pa"]), float(row["continuum_runout"]), marker="x", s=60,
                    label=f"continuum, {row['variant']}", zorder=3)

@@ -23,6 +23,11 @@ Presets (``parse_rheology``):
 * ``cohesive-mu-i:<mu_s>,<mu_2>,<I0>,<c>``  tau = c + mu(I) p (c in Pa), viscosity
                        (c + mu(I) p) / |gamma_dot| (the cohesive law of Abramian, Staron &
                        Lagree 2020, J. Rheol. 64; the wall-free cell's law, results/rheology.json).
+                       Optionally (``cohesion_curve``) c depends on the pressure: c(p) linear
+                       between measured (sigma, c) pairs, held beyond the first and the last
+                       (the periodic cell below P* = 2, results/cohesion_curve.json,
+                       ``read_cohesion_curve``); the cell's normal stress sigma is taken for
+                       the solver's pressure p, as the mu(I) law takes it.
 
 The paper's laws were fitted with p in Pa on the Table 1 sand (d = 1 mm, rho_p = 2660 kg/m3);
 the preset laws carry those values unless the caller gives others (the dry check of Fig. 15 does).
@@ -93,9 +98,10 @@ class Regularisation:
         if sigma_t is not None and not (math.isfinite(sigma_t) and sigma_t > 0):
             raise RheologyError(f"regularisation tensile_strength = {sigma_t!r} must be > 0 (Pa)")
 
-    def cohesion_at(self, cohesion: float, pressure):
-        """The cohesion c at the pressure p (Pa, numpy array): c itself, or with a tensile
-        strength sigma_t, c clip(1 + p / sigma_t, 0, 1) per point (the module docstring)."""
+    def cohesion_at(self, cohesion, pressure):
+        """The cohesion c (Pa, a number or one per point) kept at the pressure p (Pa, numpy
+        array): c itself, or with a tensile strength sigma_t, c clip(1 + p / sigma_t, 0, 1) per
+        point (the module docstring)."""
         if self.tensile_strength is None:
             return cohesion
         return cohesion * np.clip(1.0 + np.asarray(pressure, dtype=float) / self.tensile_strength,
@@ -126,6 +132,9 @@ class Rheology:
     normal_stresses_Pa: tuple[float, float] | None = None
     """The range of normal stress the law was measured over (a fitted file's validity), if
     known."""
+    cohesion_curve: tuple[tuple[float, float], ...] | None = None
+    """A cohesive law's cohesion against pressure, ((p, c), ...) in Pa at increasing p > 0, in
+    place of the constant c of ``coefficients`` (module docstring); None: the constant c."""
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -149,6 +158,29 @@ class Rheology:
         if self.regularisation.tensile_strength is not None and self.kind != "cohesive-mu-i":
             raise RheologyError(f"rheology {self.name}: a tensile strength applies to a cohesive "
                                 f"law only (this one is {self.kind})")
+        if self.cohesion_curve is not None:
+            self._check_cohesion_curve()
+
+    def _check_cohesion_curve(self):
+        if self.kind != "cohesive-mu-i":
+            raise RheologyError(f"rheology {self.name}: a cohesion curve applies to a cohesive "
+                                f"law only (this one is {self.kind})")
+        pressures = [p for p, _ in self.cohesion_curve]
+        cohesions = [c for _, c in self.cohesion_curve]
+        if not (pressures and all(math.isfinite(v) for v in pressures + cohesions)
+                and pressures[0] > 0 and all(b > a for a, b in zip(pressures, pressures[1:]))
+                and min(cohesions) >= 0):
+            raise RheologyError(f"rheology {self.name}: a cohesion curve needs pressures > 0 in "
+                                f"increasing order and cohesions >= 0 (Pa), got "
+                                f"{self.cohesion_curve!r}")
+
+    def cohesion(self, pressure):
+        """The law's cohesion at the pressure p (Pa, numpy array) before the treatment of
+        tension: the constant c, or the cohesion curve at p (held beyond its ends)."""
+        if self.cohesion_curve is None:
+            return self.coefficients[3]
+        pressures, cohesions = zip(*self.cohesion_curve)
+        return np.interp(np.asarray(pressure, dtype=float), pressures, cohesions)
 
     def with_grains(self, diameter_m: float, density_kg_m3: float) -> "Rheology":
         return replace(self, grain_diameter_m=diameter_m, grain_density_kg_m3=density_kg_m3)
@@ -173,7 +205,7 @@ class Rheology:
             mu = a * inertia ** (-b)
         else:
             mu_s, mu_2, i0 = self.coefficients[:3]
-            cohesion = reg.cohesion_at(self.coefficients[3], pressure) \
+            cohesion = reg.cohesion_at(self.cohesion(pressure), pressure) \
                 if self.kind == "cohesive-mu-i" else 0.0
             friction = mu_s + (mu_2 - mu_s) / (i0 / inertia + 1.0)
             gd = np.sqrt(np.asarray(gamma_dot, dtype=float) ** 2 + reg.gamma_dot_min ** 2)
@@ -195,10 +227,14 @@ class Rheology:
                 "extrapolated below its range everywhere")
 
     def describe(self) -> dict:
+        """The law's settings (a cohesion curve only where one is given: a record made before
+        it existed was made without it)."""
+        curve = {} if self.cohesion_curve is None else \
+            {"cohesion_curve_Pa": [list(point) for point in self.cohesion_curve]}
         return {"name": self.name, "kind": self.kind, "coefficients": list(self.coefficients),
                 "grain_diameter_m": self.grain_diameter_m,
                 "grain_density_kg_m3": self.grain_density_kg_m3,
-                "regularisation": self.regularisation.describe()}
+                "regularisation": self.regularisation.describe(), **curve}
 
 
 def _read_fit_file(path: Path, saturation: float | None) -> Rheology:
@@ -241,6 +277,25 @@ def _cohesive_law(path: Path, data: dict, saturation: float | None) -> Rheology:
                     grain_diameter_m=float(data["grain_diameter_m"]),
                     grain_density_kg_m3=float(data["grain_density_kg_m3"]), saturation=saturation,
                     normal_stresses_Pa=_normal_stresses(data))
+
+
+def read_cohesion_curve(path: Path, saturation: float | None) -> tuple[tuple[float, float], ...]:
+    """The cohesion curve ((p, c), ...) of ``path`` (results/cohesion_curve.json, written by
+    ``postprocess.low_pressure``), measured at ``saturation``: refused for a law of another
+    saturation, or a file without such a curve."""
+    if not Path(path).is_file():
+        raise RheologyError(f"cohesion curve file {str(path)!r} does not exist")
+    try:
+        data = json.loads(Path(path).read_text())
+        measured_at, curve = float(data["saturation"]), data["cohesion_curve_Pa"]
+        points = tuple((float(p), float(c)) for p, c in curve)
+    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
+        raise RheologyError(f"cohesion curve file {path}: no saturation and cohesion_curve_Pa "
+                            f"[[p, c], ...] ({err!r})") from err
+    if saturation is None or not math.isclose(saturation, measured_at):
+        raise RheologyError(f"cohesion curve file {path} was measured at S = {measured_at:g}, "
+                            f"the law is at S = {saturation}")
+    return points
 
 
 def _normal_stresses(data: dict) -> tuple[float, float] | None:

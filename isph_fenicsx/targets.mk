@@ -5,7 +5,8 @@ ISPH = $(PYTHON) -m isph_fenicsx
 ISPH_NICE = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 nice -n 10 $(ISPH)
 
 .PHONY: fig15 fig17 sim-fig15 sim-fig17 demo-collapse bench-collapse collapse-dem-vs-continuum \
-	collapse-runout-law fig-collapse-dem collapse-dem-law-scan fig-collapse-dem-law-scan
+	collapse-runout-law fig-collapse-dem collapse-dem-law-scan fig-collapse-dem-law-scan \
+	collapse-dem-cohesion-curve
 
 ## fig15: Fig. 15 (dry column against the experiment) from results/fig15*.csv, seconds
 fig15:
@@ -48,6 +49,14 @@ LAW_SCAN_RUN = runs/collapse_dem/a2_S0.2_L40d_W4d_seed1_plugin
 collapse-dem-law-scan:
 	$(ISPH_NICE) sim-dem-law-scan --dem-run $(LAW_SCAN_RUN) --cohesions 200,180,160,120,80,40 \
 	  --tensile-strengths apex,rumpf,100 $(if $(RERUN),--rerun)
+
+## collapse-dem-cohesion-curve: the same column beside its twin with the law as fitted and with
+##        the cohesion the periodic cell measured below P* = 2, c(p) (results/cohesion_curve.json:
+##        make cohesion-vs-stress); results/collapse_dem_law_scan_cohesion_curve.csv and its
+##        figure; about 15 min of one core (RERUN=1: run both again)
+collapse-dem-cohesion-curve:
+	$(ISPH_NICE) sim-dem-law-scan --dem-run $(LAW_SCAN_RUN) \
+	  --cohesion-curve results/cohesion_curve.json --tag _cohesion_curve $(if $(RERUN),--rerun)
 
 ## fig-collapse-dem-law-scan: the law scan's figure from results/collapse_dem_law_scan.csv, seconds
 fig-collapse-dem-law-scan:

@@ -66,6 +66,7 @@ from base.paper import PAPER_POWER_LAWS, paper_law_key
 from base.provenance import (ROOT, read_result, stop, write_text_with_provenance,
                              write_with_provenance)
 from base.run_folder import RunFolderError
+from base.run_params import read_table
 from postprocess import claims
 from postprocess.cohesion_closure import CohesionClosure, cohesion_curve, fit_closure
 from postprocess.collect import load_summaries, select
@@ -76,6 +77,8 @@ POINT = ["saturation", "normal_stress_Pa", "inertia_number"]
 CAMPAIGN = {"cell": "periodic", "packing": "random", "n_particles": 1000,
             "material": "table1_sand"}
 """The runs of the campaign: the wall-free cell, its standard specimen and grains."""
+CAMPAIGN_TABLE = ROOT / "yade_scripts" / "tables" / "saturation_law.table"
+"""The campaign's yade-batch table: its rows' normal stresses are the law's."""
 HIGH_INERTIA, HIGH_INERTIA_DT_SAFETY, DT_SAFETY = 0.3, 0.2, 0.3
 """The campaign's time step (x Rayleigh): 0.3, and 0.2 at I >= 0.3, where the periodic time-step
 check found the coordination 6 % lower at 0.3 than at 0.1 (tau/sigma within its errors)."""
@@ -105,11 +108,20 @@ SCHEMA_VERSION = 2
 """Version of results/rheology.json (1: the wall cell's power laws per saturation)."""
 
 
-def campaign_runs(runs_dir: Path) -> pd.DataFrame:
-    """The campaign's finished runs, with the bridge coordination Z_b = 2 bridges / N and the
-    Rumpf stress (``base.dimensionless.rumpf_stress``) derived from the recorded bridge count,
-    packing and F_cap where a run was made before its summary recorded them."""
+def campaign_stresses() -> list[float]:
+    """The normal stresses of the campaign's table (``CAMPAIGN_TABLE``): the cell's runs at other
+    stresses (the probes of ``yade_scripts/tables/low_pressure.table``) are not the law's data."""
+    return sorted({row.normal_stress_Pa for row in read_table(CAMPAIGN_TABLE)})
+
+
+def campaign_runs(runs_dir: Path, stresses: list[float] | None = None) -> pd.DataFrame:
+    """The campaign's finished runs at ``stresses`` (Pa; None: ``campaign_stresses``), with the
+    bridge coordination Z_b = 2 bridges / N and the Rumpf stress
+    (``base.dimensionless.rumpf_stress``) derived from the recorded bridge count, packing and
+    F_cap where a run was made before its summary recorded them."""
     runs = select(load_summaries(runs_dir), **CAMPAIGN)
+    wanted = campaign_stresses() if stresses is None else stresses
+    runs = runs[np.isclose(runs.normal_stress_Pa.to_numpy()[:, None], wanted).any(axis=1)]
     runs = runs[np.isclose(runs.dt_safety, campaign_dt_safety(runs.inertia_number))].copy()
     d = GrainMaterial.load(CAMPAIGN["material"]).particle_diameter_m
     z_b = 2.0 * runs.bridges / runs.n_particles

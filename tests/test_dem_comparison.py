@@ -273,6 +273,25 @@ def test_a_law_scan_changes_only_what_it_names(tmp_path, law_file):
         law_scan_cases(dry, [0.0], [], law_file)
 
 
+def test_a_law_scan_takes_a_cohesion_curve_at_the_columns_saturation(tmp_path, law_file):
+    """--cohesion-curve adds one variant, ``cp``: the law's mu(I), c and regularisation kept, its
+    cohesion the file's curve; a curve of another saturation, or none for a dry column, refused."""
+    from isph_fenicsx.campaign import law_scan_cases
+    curve = tmp_path / "cohesion_curve.json"
+    curve.write_text(json.dumps({"saturation": 0.2, "cohesion_curve_Pa": [[30, 90], [560, 250]]}))
+    run = dem_run(tmp_path / "wet", saturation=0.2)
+    dem, variants = law_scan_cases(run, [100.0], [], law_file, curve)
+    assert [slug for slug, _, _ in variants] == ["law", "c100", "cp"]
+    fitted, curved = variants[0][2].rheology, variants[2][2].rheology
+    assert curved.cohesion_curve == ((30.0, 90.0), (560.0, 250.0))
+    assert replace(curved, name=fitted.name, cohesion_curve=None) == fitted
+    assert curved.cohesion([10.0, 295.0, 1e4]) == pytest.approx([90.0, 170.0, 250.0])
+    for saturation, message in ((0.1, "measured at S = 0.2"), (0.0, "measured at S = 0.2")):
+        other = dem_run(tmp_path / f"S{saturation}", saturation=saturation)
+        with pytest.raises(ValueError, match=message):
+            law_scan_cases(other, [], [], law_file, curve)
+
+
 @pytest.mark.parametrize("args, named", [
     (["--cohesions", "100,-1"], "need a cohesion c >= 0 (Pa), got -1.0"),
     (["--tensile-strengths", "soft"], "'soft'"),

@@ -2,12 +2,14 @@
 import json
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from isph_fenicsx.rheology import (Regularisation, RheologyError, bulk_density, parse_rheology)
+from isph_fenicsx.rheology import (Regularisation, RheologyError, bulk_density, parse_rheology,
+                                   read_cohesion_curve)
 
 TINY = Regularisation(gamma_dot_min=1e-12, p_min=1e-12, mu_max=1e12)
 REPO = Path(__file__).resolve().parent.parent
@@ -128,6 +130,46 @@ def test_a_tensile_strength_takes_the_cohesion_away_linearly_in_tension():
     for frictional in ("mu-i:0.36,0.9,0.75", "paper-dry"):  # nothing to lose in tension
         with pytest.raises(RheologyError, match="applies to a cohesive law only"):
             parse_rheology(frictional).with_regularisation(cut)
+
+
+def test_a_cohesion_curve_sets_the_yield_stress_by_the_pressure(tmp_path):
+    """Yield stress c(p) + mu_s p (slow shear): c(p) linear between the curve's points, held
+    beyond them; a curve constant at c is the constant-c law; with a tensile strength the curve's
+    cohesion is lost in tension as a constant one is. Bad curves, a curve on a frictional law and
+    a curve file of another saturation are refused."""
+    p_min, mu_s = 1e-9, 0.36
+    slow = np.full(6, 1e-9)
+    p = np.array([-50.0, 10.0, 30.0, 65.0, 100.0, 5000.0])
+    reg = Regularisation(gamma_dot_min=1e-15, p_min=p_min, mu_max=1e30)
+    law = parse_rheology(f"cohesive-mu-i:{mu_s},0.9,0.75,250", 1e-3, 2660.0).with_regularisation(reg)
+    curved = replace(law, cohesion_curve=((30.0, 100.0), (100.0, 170.0), (500.0, 250.0)))
+    tau = curved.viscosity(slow, p) * slow
+    np.testing.assert_allclose(tau - mu_s * np.maximum(p, p_min),
+                               [100.0, 100.0, 100.0, 135.0, 170.0, 250.0], rtol=1e-6)
+    flat = replace(law, cohesion_curve=((30.0, 250.0), (500.0, 250.0)))
+    gamma_dot, pressure = np.array([0.5, 5.0, 50.0]), np.array([20.0, 1000.0, 3000.0])
+    np.testing.assert_allclose(flat.viscosity(gamma_dot, pressure),
+                               law.viscosity(gamma_dot, pressure), rtol=1e-12)
+    cut = replace(curved, regularisation=replace(reg, tensile_strength=100.0))
+    assert cut.viscosity(slow[:1], [-50.0])[0] * slow[0] == pytest.approx(50.0, rel=1e-6)
+    assert curved.describe()["cohesion_curve_Pa"] == [[30.0, 100.0], [100.0, 170.0], [500.0, 250.0]]
+    assert "cohesion_curve_Pa" not in law.describe()  # as the records made before it say
+    for bad in (((100.0, 1.0), (30.0, 2.0)), ((0.0, 1.0),), ((30.0, -1.0),), ((30.0, np.nan),), ()):
+        with pytest.raises(RheologyError, match="cohesion curve needs"):
+            replace(law, cohesion_curve=bad)
+    with pytest.raises(RheologyError, match="applies to a cohesive law only"):
+        replace(parse_rheology("mu-i:0.36,0.9,0.75"), cohesion_curve=((30.0, 1.0),))
+    curve_file = tmp_path / "cohesion_curve.json"
+    curve_file.write_text(json.dumps({"saturation": 0.2, "cohesion_curve_Pa": [[30, 100], [500, 250]]}))
+    assert read_cohesion_curve(curve_file, 0.2) == ((30.0, 100.0), (500.0, 250.0))
+    for saturation in (0.1, None):
+        with pytest.raises(RheologyError, match="measured at S = 0.2"):
+            read_cohesion_curve(curve_file, saturation)
+    with pytest.raises(RheologyError, match="does not exist"):
+        read_cohesion_curve(tmp_path / "none.json", 0.2)
+    curve_file.write_text(json.dumps({"saturation": 0.2}))
+    with pytest.raises(RheologyError, match="no saturation and cohesion_curve_Pa"):
+        read_cohesion_curve(curve_file, 0.2)
 
 
 def test_law_of_the_saturation_from_the_project_file(tmp_path):
