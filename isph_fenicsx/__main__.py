@@ -589,7 +589,8 @@ def main(argv=None) -> int:
                     folders.claim(_run_folder(campaign.law_scan_run_id(scanned.run_id, slug)))
                 campaign.run_config = _claiming_run_config(folders, run_config)
                 campaign.sim_law_scan(scanned, variants, args.law_file, args.tag,
-                                      reuse=not args.rerun)
+                                      reuse=not args.rerun,
+                                      cohesion_curve_file=args.cohesion_curve)
                 print("\n".join(map(str, plotting.plot_law_scan(tag=args.tag))))
             elif args.command == "plot-dem-law-scan":
                 print("\n".join(map(str, plotting.plot_law_scan(tag=args.tag))))

@@ -13,7 +13,7 @@ Definitions used in the tables:
 """
 from __future__ import annotations
 
-
+import math
 from pathlib import Path
 
 import numpy as np
@@ -165,6 +165,9 @@ LAW_SCAN_COLUMNS = ["run_id", "variant", "column_height_m", "cohesion_Pa",
 """results/collapse_dem_law_scan*.csv: the comparison's columns for one DEM column and each
 variant of the continuum's law (``tensile_strength_Pa`` empty: the cohesion kept in tension;
 ``cohesion_curve_Pa``, ``p:c`` pairs in Pa, empty: the constant ``cohesion_Pa``)."""
+CURVE_BLANK_COLUMNS = ("cohesion_Pa", "cohesion_number", "standing_face_height_low_m",
+                       "standing_face_height_high_m")
+"""The law-scan columns of one constant cohesion, empty in a cohesion curve's row."""
 DEM_SERIES_COLUMNS = ["run_id", "source", "time_tau", "runout"]
 DEM_PROFILE_COLUMNS = ["run_id", "source", "time_tau", "x_m", "h_m"]
 
@@ -271,6 +274,11 @@ def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: lis
                   dem_comparison.law_variant(fitted, cohesion=c)) for c in cohesions]
     if cohesion_curve_file is not None:
         curve = read_cohesion_curve(cohesion_curve_file, fitted.rheology.saturation)
+        if not math.isclose(curve[-1][1], fitted.rheology.coefficients[3], rel_tol=1e-9):
+            raise ValueError(f"the cohesion curve of {cohesion_curve_file} ends at c = "
+                             f"{curve[-1][1]:g} Pa, the law of {law_file} has c = "
+                             f"{fitted.rheology.coefficients[3]:g} Pa: rebuild the curve "
+                             "(make cohesion-vs-stress)")
         variants.append((dem_comparison.variant_slug(cohesion_curve=True),
                          f"c(p) of {Path(cohesion_curve_file).name}",
                          dem_comparison.law_variant(fitted, cohesion_curve=curve)))
@@ -291,10 +299,12 @@ def law_scan_cases(dem_run: Path, cohesions: list[float], tensile_strengths: lis
 
 
 def sim_law_scan(dem: dem_comparison.DemCollapse, variants: list[tuple], law_file: Path,
-                 tag: str = "", results: Path = RESULTS, reuse: bool = True) -> list[dict]:
+                 tag: str = "", results: Path = RESULTS, reuse: bool = True,
+                 cohesion_curve_file: Path | None = None) -> list[dict]:
     """Each variant of ``law_scan_cases`` run (runs/collapse/``law_scan_run_id``/, read back
     as ``run_config`` says) beside the one DEM collapse; writes results/collapse_dem_law_scan
-    <tag>.csv (``LAW_SCAN_COLUMNS``)."""
+    <tag>.csv (``LAW_SCAN_COLUMNS``; a cohesion curve's row has no one cohesion, cohesion number
+    or standing heights: those columns empty), its provenance naming the curve's file."""
     rows, params, wall, reused = [], {}, 0.0, []
     for slug, label, config in variants:
         record, row = _beside_dem(dem, config, law_scan_run_id(dem.run_id, slug), reuse)
@@ -302,14 +312,18 @@ def sim_law_scan(dem: dem_comparison.DemCollapse, variants: list[tuple], law_fil
             reused.append(slug)
         wall += record["wall_time_s"]
         params[slug] = config.describe()
-        curve = config.rheology.cohesion_curve or ()
+        curve = config.rheology.cohesion_curve
+        if curve is not None:
+            row = {**row, **dict.fromkeys(CURVE_BLANK_COLUMNS)}
         rows.append({**row, "variant": label,
                      "tensile_strength_Pa": config.rheology.regularisation.tensile_strength,
-                     "cohesion_curve_Pa": " ".join(f"{p:.4g}:{c:.4g}" for p, c in curve)})
+                     "cohesion_curve_Pa": " ".join(f"{p:.0f}:{c:.0f}" for p, c in curve or ())})
     if MPI.COMM_WORLD.rank == 0:
         write_result(Path(results) / f"collapse_dem_law_scan{tag}.csv", rows, LAW_SCAN_COLUMNS,
                      params, wall, law_file=str(law_file), dem_run=dem.run_id,
-                     reused_continuum_runs=reused)
+                     reused_continuum_runs=reused,
+                     **({} if cohesion_curve_file is None
+                        else {"cohesion_curve_file": str(cohesion_curve_file)}))
     return rows
 
 

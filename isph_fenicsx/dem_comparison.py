@@ -288,17 +288,22 @@ def law_variant(config: CollapseConfig, cohesion: float | None = None,
     name, coefficients = law.name, law.coefficients
     if cohesion is not None:  # its value checked by the law (Rheology)
         name, coefficients = f"{name} with c = {cohesion:g} Pa", (*coefficients[:3], cohesion)
+    curve = None if cohesion is not None else law.cohesion_curve
     if cohesion_curve is not None:
         if cohesion is not None:
             raise ValueError("a law variant takes a cohesion or a cohesion curve, not both")
-        name = f"{name} with c(p) = " + ", ".join(f"{c:.0f} Pa at {p:g} Pa" for p, c in cohesion_curve)
+        if not law.coefficients[3] > 0:
+            raise ValueError(f"the law {law.name} has no cohesion: a cohesion curve would give "
+                             "it one")
+        curve = cohesion_curve  # its points checked by the law (Rheology)
+        name = f"{name} with c(p) = " + ", ".join(f"{c:.0f} Pa at {p:g} Pa" for p, c in curve)
     regularisation = law.regularisation
     if tensile_strength is not None:
         regularisation = replace(regularisation, tensile_strength=tensile_strength)
         name = f"{name} with sigma_t = {tensile_strength:g} Pa"
     return replace(config, rheology=replace(law, name=name, coefficients=coefficients,
                                             regularisation=regularisation,
-                                            cohesion_curve=cohesion_curve or law.cohesion_curve))
+                                            cohesion_curve=curve))
 
 
 def cohesion_number(config: CollapseConfig, height: float) -> float:

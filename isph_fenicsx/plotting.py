@@ -199,8 +199,9 @@ def plot_law_scan(results: Path = RESULTS, tag: str = "") -> list[Path]:
     proportional to c, so the critical cohesion is c H0 / height)."""
     table = read_csv(require(results / f"collapse_dem_law_scan{tag}.csv", "make collapse-dem-law-scan"))
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    curves = [r for r in table if r.get("cohesion_curve_Pa", "") != ""]  # absent before c(p)
-    table = [r for r in table if r not in curves]
+    curved = [r.get("cohesion_curve_Pa", "") != "" for r in table]  # no column before c(p)
+    curves = [r for r, is_curve in zip(table, curved) if is_curve]
+    table = [r for r, is_curve in zip(table, curved) if not is_curve]
     cohesion, runout = _floats(table, "cohesion_Pa"), _floats(table, "continuum_runout")
     tension = np.array([r["tensile_strength_Pa"] != "" for r in table])
     order = np.argsort(cohesion[~tension])

@@ -159,6 +159,8 @@ class Rheology:
             raise RheologyError(f"rheology {self.name}: a tensile strength applies to a cohesive "
                                 f"law only (this one is {self.kind})")
         if self.cohesion_curve is not None:
+            object.__setattr__(self, "cohesion_curve",
+                               tuple(tuple(map(float, point)) for point in self.cohesion_curve))
             self._check_cohesion_curve()
 
     def _check_cohesion_curve(self):
@@ -167,7 +169,8 @@ class Rheology:
                                 f"law only (this one is {self.kind})")
         pressures = [p for p, _ in self.cohesion_curve]
         cohesions = [c for _, c in self.cohesion_curve]
-        if not (pressures and all(math.isfinite(v) for v in pressures + cohesions)
+        if not (pressures and all(len(point) == 2 for point in self.cohesion_curve)
+                and all(math.isfinite(v) for v in pressures + cohesions)
                 and pressures[0] > 0 and all(b > a for a, b in zip(pressures, pressures[1:]))
                 and min(cohesions) >= 0):
             raise RheologyError(f"rheology {self.name}: a cohesion curve needs pressures > 0 in "
@@ -284,7 +287,8 @@ def read_cohesion_curve(path: Path, saturation: float | None) -> tuple[tuple[flo
     ``postprocess.low_pressure``), measured at ``saturation``: refused for a law of another
     saturation, or a file without such a curve."""
     if not Path(path).is_file():
-        raise RheologyError(f"cohesion curve file {str(path)!r} does not exist")
+        raise RheologyError(f"cohesion curve file {str(path)!r} does not exist (make "
+                            "cohesion-vs-stress builds results/cohesion_curve.json)")
     try:
         data = json.loads(Path(path).read_text())
         measured_at, curve = float(data["saturation"]), data["cohesion_curve_Pa"]

@@ -1,6 +1,6 @@
 """The cohesion of the periodic cell below the law's domain: how c falls as P* falls below 2.
 
-    /usr/bin/python3 -m postprocess.low_pressure [--runs runs]
+    /usr/bin/python3 -m postprocess.low_pressure [--runs runs] [--law results/rheology.json]
 
 The law of ``results/rheology.json`` is fitted at a reduced pressure P* = sigma d^2 / F_cap >= 2
 (``postprocess.saturation_law``), where its cohesion does not depend on sigma; a DEM column's top
@@ -12,10 +12,12 @@ at the same sigma and I), with the campaign's errors (``saturation_law.campaign_
 seed scatter carried by single-seed points). Writes ``results/cohesion_vs_stress.csv`` (one row
 per sigma and I: ``COLUMNS``), ``figures/cohesion_vs_stress.png`` and
 ``results/cohesion_curve.json`` (``cohesion_curve``: the cohesion against pressure the collapse
-solver takes, ``isph_fenicsx.rheology.Rheology.cohesion_curve``); prints, per stress, the
-cohesion at the inertia numbers every stress has (``SHARED_INERTIA``), their mean.
+solver takes, ``isph_fenicsx.rheology.Rheology.cohesion_curve``, with the law's c it ends at);
+prints, per stress, the mean cohesion over the inertia numbers every stress has
+(``SHARED_INERTIA``).
 
-Every probe row must be done: a missing one is an error (exit 2) naming it, not a shorter table.
+Every probe row must be done, and every stress must have its wet and dry points at each shared
+I: a missing one is an error (exit 2) naming it, not a shorter table.
 """
 from __future__ import annotations
 
@@ -26,14 +28,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from base.dimensionless import reduced_pressure
 from base.figures import save_figure
-from base.materials import GrainMaterial
-from base.provenance import ROOT, stop, write_text_with_provenance, write_with_provenance
+from base.provenance import ROOT, require, stop, write_text_with_provenance, write_with_provenance
 from base.run_folder import SUMMARY, RunFolderError
 from base.run_params import read_table
-from postprocess.saturation_law import (CAMPAIGN, MOHR_COULOMB_REDUCED_PRESSURE, campaign_points,
-                                        campaign_runs, campaign_stresses, wet_increment)
+from postprocess.saturation_law import (MOHR_COULOMB_REDUCED_PRESSURE, POINT, campaign_points,
+                                        campaign_runs, campaign_stresses,
+                                        points_reduced_pressure, wet_increment)
 
 PROBE_TABLE = ROOT / "yade_scripts" / "tables" / "low_pressure.table"
 SATURATION = 0.2
@@ -47,49 +48,66 @@ OUT = ROOT / "results" / "cohesion_vs_stress.csv"
 CURVE_OUT = ROOT / "results" / "cohesion_curve.json"
 
 
-def missing_probes(runs_dir: Path) -> list[str]:
-    """The run ids of the probe table's rows with no finished run under ``runs_dir``."""
-    return [row.identifier() for row in read_table(PROBE_TABLE)
+def missing_probes(runs_dir: Path, probes: list) -> list[str]:
+    """The run ids of the probe rows with no finished run under ``runs_dir``."""
+    return [row.identifier() for row in probes
             if not (Path(runs_dir) / row.identifier() / SUMMARY).is_file()]
 
 
 def law_cohesion(law_file: Path, saturation: float) -> float:
     """The law's cohesion at ``saturation`` (results/rheology.json's row of that saturation)."""
-    rows = json.loads(Path(law_file).read_text())["cohesion_Pa"]
-    return next(float(r["cohesion_Pa"]) for r in rows if np.isclose(r["saturation"], saturation))
+    try:
+        rows = json.loads(Path(law_file).read_text())["cohesion_Pa"]
+        return next(float(r["cohesion_Pa"]) for r in rows if np.isclose(r["saturation"], saturation))
+    except (ValueError, KeyError, TypeError, StopIteration):
+        raise ValueError(f"{law_file} gives no cohesion at S = {saturation:g} (a cohesion_Pa list "
+                         "of saturation and cohesion_Pa: make rheology)") from None
 
 
-def cohesion_vs_stress(runs_dir: Path, law_file: Path) -> pd.DataFrame:
-    """``COLUMNS``: the S = ``SATURATION`` points at every stress of the campaign and the probes."""
-    stresses = sorted({*campaign_stresses(), *(row.normal_stress_Pa for row in read_table(PROBE_TABLE))})
+def cohesion_vs_stress(runs_dir: Path, law_file: Path, stresses: list[float]) -> pd.DataFrame:
+    """``COLUMNS``: the S = ``SATURATION`` points at ``stresses``; every stress must have its
+    points at each of ``SHARED_INERTIA``."""
     points, _ = campaign_points(campaign_runs(runs_dir, stresses))
     increment = wet_increment(points)
-    wet = increment[np.isclose(increment.saturation, SATURATION)].copy()
-    diameter = GrainMaterial.load(CAMPAIGN["material"]).particle_diameter_m
-    force = points.set_index(["saturation", "normal_stress_Pa", "inertia_number"]).capillary_force_N
-    wet["reduced_pressure"] = [reduced_pressure(force[(SATURATION, s, i)], s, diameter)
-                               for s, i in zip(wet.normal_stress_Pa, wet.inertia_number)]
+    wet = increment[np.isclose(increment.saturation, SATURATION)].merge(
+        points[POINT + ["capillary_force_N"]], on=POINT)
+    for sigma in stresses:
+        at = wet[np.isclose(wet.normal_stress_Pa, sigma)].inertia_number.to_numpy()
+        lacking = [i for i in SHARED_INERTIA if not np.isclose(at, i).any()]
+        if lacking:
+            raise ValueError(f"no wet and dry pair at S = {SATURATION:g}, sigma = {sigma:g} Pa, "
+                             f"I = {', '.join(map('{:g}'.format, lacking))} under {runs_dir}")
+    wet["reduced_pressure"] = points_reduced_pressure(wet)
     wet["cohesion_error_Pa"] = wet.wet_increment_error * wet.normal_stress_Pa
     wet["law_cohesion_Pa"] = law_cohesion(law_file, SATURATION)
     return wet[COLUMNS].reset_index(drop=True)
 
 
 def shared_means(table: pd.DataFrame) -> pd.DataFrame:
-    """Per stress: the cohesion at each of ``SHARED_INERTIA`` and their mean."""
+    """Per stress: its reduced pressure and the mean cohesion over ``SHARED_INERTIA``."""
     shared = table[np.isclose(table.inertia_number.to_numpy()[:, None], SHARED_INERTIA).any(axis=1)]
     return shared.groupby("normal_stress_Pa").agg(
-        reduced_pressure=("reduced_pressure", "mean"), cohesion_Pa=("cohesion_Pa", "mean"),
-        points=("cohesion_Pa", "size")).reset_index()
+        reduced_pressure=("reduced_pressure", "mean"), cohesion_Pa=("cohesion_Pa", "mean")
+    ).reset_index()
+
+
+def domain_stress(table: pd.DataFrame) -> float:
+    """The normal stress of P* = 2 at S = ``SATURATION`` (the cell's F_cap / d^2 times 2)."""
+    return MOHR_COULOMB_REDUCED_PRESSURE * float((table.normal_stress_Pa / table.reduced_pressure).mean())
 
 
 def cohesion_curve(table: pd.DataFrame) -> list[list[float]]:
     """[[sigma, c], ...]: below P* = 2 the cohesion measured at each stress (``shared_means``),
-    from P* = 2 up the law's c, as fitted there; the stress of P* = 2 from the cell's F_cap."""
+    from P* = 2 (``domain_stress``) up the law's c, as fitted there; a negative measured
+    cohesion is an error (the solver's law takes c >= 0)."""
     means = shared_means(table)
     below = means[means.reduced_pressure < MOHR_COULOMB_REDUCED_PRESSURE]
-    stress_per_reduced = float((table.normal_stress_Pa / table.reduced_pressure).mean())
+    if (below.cohesion_Pa < 0).any():
+        raise ValueError("a measured cohesion is negative: "
+                         + ", ".join(f"{c:.0f} Pa at {s:g} Pa" for s, c in
+                                     zip(below.normal_stress_Pa, below.cohesion_Pa)))
     return [[float(s), float(c)] for s, c in zip(below.normal_stress_Pa, below.cohesion_Pa)] + \
-        [[MOHR_COULOMB_REDUCED_PRESSURE * stress_per_reduced, float(table.law_cohesion_Pa.iloc[0])]]
+        [[domain_stress(table), float(table.law_cohesion_Pa.iloc[0])]]
 
 
 def plot(table: pd.DataFrame) -> None:
@@ -102,8 +120,7 @@ def plot(table: pd.DataFrame) -> None:
                       marker="o", ls="-", lw=0.8, ms=4, capsize=2, label=f"I = {inertia:g}")
     axis.axhline(table.law_cohesion_Pa.iloc[0], color="k", ls="--", lw=1,
                  label=f"the law's c = {table.law_cohesion_Pa.iloc[0]:.0f} Pa")
-    ratio = table.normal_stress_Pa / table.reduced_pressure
-    axis.axvline(MOHR_COULOMB_REDUCED_PRESSURE * float(ratio.mean()), color="grey", ls=":",
+    axis.axvline(domain_stress(table), color="grey", ls=":",
                  label=f"P* = {MOHR_COULOMB_REDUCED_PRESSURE:g} (the law's domain above)")
     axis.set(xscale="log", xlabel="normal stress sigma (Pa)",
              ylabel="cohesion (tau/sigma - mu_dry) sigma (Pa)",
@@ -118,25 +135,29 @@ def main(argv=None) -> int:
     p.add_argument("--runs", type=Path, default=ROOT / "runs", help="folder of the run folders")
     p.add_argument("--law", type=Path, default=ROOT / "results" / "rheology.json")
     args = p.parse_args(argv)
-    missing = missing_probes(args.runs)
+    probes = read_table(PROBE_TABLE)
+    missing = missing_probes(args.runs, probes)
     if missing:
         stop(f"low_pressure: {len(missing)} probe rows not done under {args.runs}: "
-             f"{', '.join(missing)} (make batch TABLE={PROBE_TABLE.relative_to(ROOT)})")
+             f"{', '.join(missing)} (make sim-low-pressure)")
+    require(args.law, "make rheology")
+    stresses = sorted({*campaign_stresses(), *(row.normal_stress_Pa for row in probes)})
     try:
-        table = cohesion_vs_stress(args.runs, args.law)
-    except (RunFolderError, OSError, KeyError, StopIteration) as err:
-        stop(f"low_pressure: {err!r}")
+        table = cohesion_vs_stress(args.runs, args.law, stresses)
+        curve = cohesion_curve(table)
+    except (RunFolderError, ValueError) as err:
+        stop(f"low_pressure: {err}")
     write_with_provenance(table, OUT, {"runs": str(args.runs), "law": str(args.law),
                                        "probes": str(PROBE_TABLE.relative_to(ROOT))})
     plot(table)
-    curve = cohesion_curve(table)
     write_text_with_provenance(
         json.dumps({"saturation": SATURATION, "inertia_numbers": list(SHARED_INERTIA),
-                    "cohesion_curve_Pa": curve}, indent=2) + "\n", CURVE_OUT,
-        {"source": str(OUT.relative_to(ROOT)), "law": str(args.law)})
+                    "law_cohesion_Pa": curve[-1][1], "cohesion_curve_Pa": curve}, indent=2) + "\n",
+        CURVE_OUT, {"source": str(OUT.relative_to(ROOT)), "law": str(args.law)})
     for row in shared_means(table).itertuples():
         print(f"low_pressure: sigma = {row.normal_stress_Pa:g} Pa (P* = {row.reduced_pressure:.2f}): "
-              f"c = {row.cohesion_Pa:.0f} Pa, mean over I = {', '.join(map('{:g}'.format, SHARED_INERTIA))}")
+              f"c = {row.cohesion_Pa:.0f} Pa, the mean over I = "
+              f"{', '.join(map('{:g}'.format, SHARED_INERTIA))}")
     return 0
 
 

@@ -286,16 +286,24 @@ def test_a_law_scan_takes_a_cohesion_curve_at_the_columns_saturation(tmp_path, l
     assert curved.cohesion_curve == ((30.0, 90.0), (560.0, 250.0))
     assert replace(curved, name=fitted.name, cohesion_curve=None) == fitted
     assert curved.cohesion([10.0, 295.0, 1e4]) == pytest.approx([90.0, 170.0, 250.0])
-    for saturation, message in ((0.1, "measured at S = 0.2"), (0.0, "measured at S = 0.2")):
-        other = dem_run(tmp_path / f"S{saturation}", saturation=saturation)
-        with pytest.raises(ValueError, match=message):
-            law_scan_cases(other, [], [], law_file, curve)
+    other = dem_run(tmp_path / "S0.1", saturation=0.1)
+    with pytest.raises(ValueError, match="measured at S = 0.2, the law is at S = 0.1"):
+        law_scan_cases(other, [], [], law_file, curve)
+    dry_curve = tmp_path / "dry_curve.json"
+    dry_curve.write_text(json.dumps({"saturation": 0.0, "cohesion_curve_Pa": [[30, 90], [560, 0]]}))
+    with pytest.raises(ValueError, match="has no cohesion: a cohesion curve would give it one"):
+        law_scan_cases(dem_run(tmp_path / "dry", saturation=0.0), [], [], law_file, dry_curve)
+    curve.write_text(json.dumps({"saturation": 0.2, "cohesion_curve_Pa": [[30, 90], [560, 240]]}))
+    with pytest.raises(ValueError, match="ends at c = 240 Pa, the law of .* has c = 250 Pa"):
+        law_scan_cases(run, [], [], law_file, curve)
+    assert D.law_variant(variants[2][2], cohesion=100.0).rheology.cohesion_curve is None
 
 
 @pytest.mark.parametrize("args, named", [
     (["--cohesions", "100,-1"], "need a cohesion c >= 0 (Pa), got -1.0"),
     (["--tensile-strengths", "soft"], "'soft'"),
     (["--tensile-strengths", "0"], "tensile_strength = 0.0"),
+    (["--cohesion-curve", "no_such_curve.json"], "'no_such_curve.json' does not exist"),
 ])
 def test_the_law_scan_command_refuses_bad_values_before_any_run(tmp_path, law_file, args, named,
                                                                 monkeypatch, capsys):

@@ -30,15 +30,27 @@ def test_a_missing_probe_is_an_error_naming_it(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "10 probe rows not done" in err[0]
     assert "periodic_N1000_random_S0.2_sig30_I0.1_seed1" in err[0]
-    assert not list(tmp_path.iterdir())
 
 
-def test_the_probes_lie_below_the_laws_domain_and_outside_its_data():
-    """The probe table's stresses are none of the campaign's (whose runs alone make the law) and
-    every one is below P* = 2 at the probes' saturation."""
+
+def test_the_cohesion_is_the_wet_increment_times_sigma_and_a_gap_is_an_error():
+    """On the committed campaign runs at S = 20 %: c = (tau/sigma - mu_dry) sigma point by point,
+    as results/saturation_law_wet_increment.csv has it; P* proportional to sigma (one F_cap);
+    the probe table's stresses below P* = 2; a stress with no runs (50 Pa) an error naming it."""
     from base.run_params import read_table
     from postprocess.saturation_law import campaign_stresses
-    probes = read_table(L.PROBE_TABLE)
-    assert not {p.normal_stress_Pa for p in probes} & set(campaign_stresses())
-    assert {p.saturation for p in probes} == {0.0, L.SATURATION}
-    assert max(p.normal_stress_Pa for p in probes) * 1e-6 / 2.8e-4 < 2.0  # d^2 / F_cap at S = 20 %
+    runs, law = L.ROOT / "runs", L.ROOT / "results" / "rheology.json"
+    stresses = campaign_stresses()
+    table = L.cohesion_vs_stress(runs, law, stresses)
+    np.testing.assert_allclose(table.cohesion_Pa, table.wet_increment * table.normal_stress_Pa)
+    committed = pd.read_csv(L.ROOT / "results" / "saturation_law_wet_increment.csv", comment="#")
+    committed = committed[committed.saturation == L.SATURATION].reset_index(drop=True)
+    np.testing.assert_allclose(table.cohesion_Pa, committed.cohesion_Pa, rtol=1e-9)
+    ratio = table.reduced_pressure / table.normal_stress_Pa
+    np.testing.assert_allclose(ratio, ratio.iloc[0], rtol=0.05)
+    assert set(table.normal_stress_Pa) == set(stresses)
+    probes = {p.normal_stress_Pa for p in read_table(L.PROBE_TABLE)}
+    assert not probes & set(stresses)  # the probes never enter the law's data
+    assert max(probes) * ratio.iloc[0] < L.MOHR_COULOMB_REDUCED_PRESSURE
+    with pytest.raises(ValueError, match="sigma = 50 Pa, I = 0.03, 0.1"):
+        L.cohesion_vs_stress(runs, law, [*stresses, 50.0])
