@@ -150,30 +150,31 @@ def plot_dem_comparison(results: Path = RESULTS) -> list[Path]:
         read_csv(require(results / f"collapse_dem_vs_continuum{part}.csv", command))
         for part in ("", "_series", "_profiles"))
     laws = read_csv(require(results / "collapse_runout_law.csv", command))
-    fig, (ax, ax_h, ax_f, ax_a, ax_c) = plt.subplots(1, 5, figsize=(26, 4.2))
+    fig, (ax, ax_h, ax_f, ax_a, ax_c) = plt.subplots(1, 5, figsize=(26, 6.0))
     styles = (("dem", "-"), ("continuum", "--"))
+    colours = [plt.cm.tab20(i % 20) for i in range(len(table))]  # one a column, 20 distinct
     for i, row in enumerate(table):
         label = (f"a = {float(row['aspect_ratio']):g}, S = {100 * float(row['saturation']):g} %"
                  + ("" if is_rectangle(row) else ", trapezoid"))
         L0, H0 = float(row["column_length_m"]), float(row["column_height_m"])
         for source, style in styles:
             rows = [r for r in series if r["run_id"] == row["run_id"] and r["source"] == source]
-            ax.plot(_floats(rows, "time_tau"), _floats(rows, "runout"), style, color=f"C{i}",
-                    label=f"{label}, {source}")
+            ax.plot(_floats(rows, "time_tau"), _floats(rows, "runout"), style, color=colours[i],
+                    label=label if source == "dem" else None)
             rows = [r for r in profiles if r["run_id"] == row["run_id"] and r["source"] == source]
-            ax_h.plot(_floats(rows, "x_m") / L0, _floats(rows, "h_m") / H0, style, color=f"C{i}",
-                      label=f"{label}, {source}")
+            ax_h.plot(_floats(rows, "x_m") / L0, _floats(rows, "h_m") / H0, style, color=colours[i])
     ax.set(xlabel="t / tau, tau = sqrt(H0 / g)", ylabel="runout (L - L0) / L0",
            title="front against time: DEM (solid), continuum (dashed)")
-    ax.legend(fontsize=7)
     ax_h.set(xlabel="x / L0", ylabel="h / H0", ylim=(0, None),
-             title="final free surface (DEM: thickness of 2 d bins at phi0)")
-    ax_h.legend(fontsize=7)
+             title="final free surface (DEM: 2 d bins at phi0)")
+    # one colour a column in the first two panels, named once below them
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower left", ncol=6, fontsize=7,
+               title="column (colour of the first two panels)", title_fontsize=7)
     top = 0.0
     for (suffix, label), marker in zip(FRONTS.items(), "os^"):
         dem = _floats(table, f"dem_runout{suffix}")
         continuum = _floats(table, f"continuum_runout{suffix}")
-        ax_f.scatter(dem, continuum, c=[f"C{i}" for i in range(len(table))], marker=marker,
+        ax_f.scatter(dem, continuum, c=colours, marker=marker,
                      label=f"front: {label}", zorder=3)
         top = max(top, 1.1 * np.nanmax(np.r_[dem, continuum]))
     ax_f.plot([0, top], [0, top], color="0.5", lw=1, label="equal")
@@ -185,7 +186,7 @@ def plot_dem_comparison(results: Path = RESULTS) -> list[Path]:
     ax_f.legend(fontsize=8)
     _plot_runout_law(ax_a, [r for r in table if is_dry_rectangle(r)], laws)
     _plot_cohesion_number(ax_c, table)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.22, 1, 1))
     return _save(fig, "collapse_dem_vs_continuum")
 
 
