@@ -121,7 +121,10 @@ def campaign_runs(runs_dir: Path, stresses: list[float] | None = None) -> pd.Dat
     F_cap where a run was made before its summary recorded them."""
     runs = select(load_summaries(runs_dir), **CAMPAIGN)
     wanted = campaign_stresses() if stresses is None else stresses
-    runs = runs[np.isclose(runs.normal_stress_Pa.to_numpy()[:, None], wanted).any(axis=1)]
+    runs = runs[np.isclose(runs.normal_stress_Pa.to_numpy()[:, None], wanted).any(axis=1)].copy()
+    # the nominal I of the run's table row: a summary may carry it with round-off (0.03 as
+    # 0.029999999999999995), which would split one point in two
+    runs["inertia_number"] = runs.inertia_number.map(lambda inertia: float(f"{inertia:.6g}"))
     runs = runs[np.isclose(runs.dt_safety, campaign_dt_safety(runs.inertia_number))].copy()
     d = GrainMaterial.load(CAMPAIGN["material"]).particle_diameter_m
     z_b = 2.0 * runs.bridges / runs.n_particles
