@@ -52,11 +52,18 @@ collapse-dem-law-scan:
 
 ## collapse-dem-cohesion-curve: the same column beside its twin with the law as fitted and with
 ##        the cohesion the periodic cell measured below P* = 2, c(p) (results/cohesion_curve.json:
-##        make cohesion-vs-stress); results/collapse_dem_law_scan_cohesion_curve.csv and its
-##        figure; about 15 min of one core (RERUN=1: run both again)
+##        make cohesion-vs-stress): results/collapse_dem_law_scan_cohesion_curve.csv and its
+##        figure; then the wet a = 1.5 and a = 1 columns (they stand in DEM) the same way,
+##        ..._cohesion_curve_a1.5.csv, _a1.csv; about 25 min of one core (RERUN=1: run all again)
+CURVE_RUNS = runs/collapse_dem/a1.5_S0.2_L40d_W4d_seed1_plugin runs/collapse_dem/a1_S0.2_L40d_W4d_seed1_plugin
 collapse-dem-cohesion-curve:
 	$(ISPH_NICE) sim-dem-law-scan --dem-run $(LAW_SCAN_RUN) \
 	  --cohesion-curve results/cohesion_curve.json --tag _cohesion_curve $(if $(RERUN),--rerun)
+	for run in $(CURVE_RUNS); do \
+	  tag=$$(basename $$run | sed 's/_S0.2_.*//'); \
+	  $(ISPH_NICE) sim-dem-law-scan --dem-run $$run --cohesion-curve results/cohesion_curve.json \
+	    --tag _cohesion_curve_$$tag $(if $(RERUN),--rerun) || exit 1; \
+	done
 
 ## fig-collapse-dem-law-scan: the law scan's figure from results/collapse_dem_law_scan.csv, seconds
 fig-collapse-dem-law-scan:

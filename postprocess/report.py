@@ -111,6 +111,8 @@ BUILT_BY = {
     "results/collapse_dem_vs_continuum.csv": "make collapse-dem-vs-continuum",
     "results/collapse_runout_law.csv": "make collapse-runout-law",
     "results/collapse_dem_law_scan.csv": "make collapse-dem-law-scan",
+    "results/cohesion_vs_stress.csv": "make cohesion-vs-stress",
+    "results/collapse_dem_law_scan_cohesion_curve.csv": "make collapse-dem-cohesion-curve",
     "results/campaign_cost.csv":
         "/usr/bin/python3 -m postprocess.campaign_status --csv results/campaign_cost.csv",
     "results/bench_contact.csv": "make bench-contact",
@@ -131,7 +133,8 @@ FIGURES = {"fig6": "make fig6", "fig10": "make fig10", "fig11": "make fig11",
            "fig17_mumax200": "make fig17", "cells": "make fig-cells", "true3d": "make true3d",
            "stress_collapse": "make stress-collapse",
            "collapse_dem_vs_continuum": "make fig-collapse-dem",
-           "collapse_dem_law_scan": "make fig-collapse-dem-law-scan"}
+           "collapse_dem_law_scan": "make fig-collapse-dem-law-scan",
+           "cohesion_vs_stress": "make cohesion-vs-stress"}
 
 
 class ReportError(Exception):
@@ -1209,6 +1212,7 @@ class Report:
         figure(doc, inp, "collapse_dem_vs_continuum", "DEM collapses beside the continuum")
         self.standing_faces(t, ratio)
         self.law_scan()
+        self.cohesion_below_domain()
         dry = [r for r in t.rows if is_dry_rectangle(r)]
         aspect = sorted({num(r["aspect_ratio"]) for r in dry})
         missing = ", ".join(f"{a:g}" for a in DRY_RUNOUT_ASPECT_RATIOS if a not in aspect)
@@ -1294,6 +1298,43 @@ class Report:
                     g(r["continuum_runout"], 3), g(r["continuum_height_ratio"], 3)]
                    for r in t.rows])
         figure(doc, inp, "collapse_dem_law_scan", "the continuum's runout against its cohesion")
+
+    def cohesion_below_domain(self):
+        """The periodic cell's cohesion below P* = 2 (results/cohesion_vs_stress.csv,
+        ``postprocess.low_pressure``) and the law scan's column with that cohesion, c(p)
+        (results/collapse_dem_law_scan_cohesion_curve.csv)."""
+        inp, doc = self.inputs, self.doc
+        t = inp.csv("results/cohesion_vs_stress.csv").need(
+            "normal_stress_Pa", "reduced_pressure", "inertia_number", "cohesion_Pa",
+            "cohesion_error_Pa", "law_cohesion_Pa")
+        inertia = sorted({num(r["inertia_number"]) for r in t.rows})
+        stresses = sorted({num(r["normal_stress_Pa"]) for r in t.rows})
+        cell = {(num(r["normal_stress_Pa"]), num(r["inertia_number"])): r for r in t.rows}
+        reduced = {num(r["normal_stress_Pa"]): r["reduced_pressure"] for r in t.rows}
+
+        def value(sigma, i):
+            r = cell.get((sigma, i))
+            return "" if r is None else f"{g(r['cohesion_Pa'], 3)} +- {g(r['cohesion_error_Pa'], 2)}"
+        doc.p(f"The cohesion the periodic cell measures at S = 20 % below the law's domain "
+              f"({code('results/cohesion_vs_stress.csv')}, `make cohesion-vs-stress`): "
+              "c = (tau/sigma - mu_dry) sigma, the wet point over the dry one at the same sigma "
+              f"and I; the law's c = {g(t.rows[0]['law_cohesion_Pa'], 3)} Pa.")
+        doc.table(["sigma (Pa)", "P*", *(f"c at I = {i:g} (Pa)" for i in inertia)],
+                  [[g(sigma), g(reduced[sigma], 2), *(value(sigma, i) for i in inertia)]
+                   for sigma in stresses])
+        figure(doc, inp, "cohesion_vs_stress", "the cohesion against the normal stress")
+        scan = inp.csv("results/collapse_dem_law_scan_cohesion_curve.csv").need(
+            "run_id", "variant", "cohesion_curve_Pa", "dem_runout", "continuum_runout",
+            "continuum_height_ratio", "dem_height_ratio")
+        doc.p(f"The same DEM column beside its continuum twin with that cohesion "
+              f"({code('results/collapse_dem_law_scan_cohesion_curve.csv')}, "
+              "`make collapse-dem-cohesion-curve`: c(p) the measured mean over the inertia "
+              "numbers every stress has, pairs p:c in Pa, the law's c from P* = 2 up):")
+        doc.table(["law", "c(p) (p:c, Pa)", "continuum runout", "DEM runout",
+                   "continuum H_f / H0", "DEM H_f / H0"],
+                  [[r["variant"], r["cohesion_curve_Pa"] or "constant", g(r["continuum_runout"], 3),
+                    g(r["dem_runout"], 3), g(r["continuum_height_ratio"], 3),
+                    g(r["dem_height_ratio"], 3)] for r in scan.rows])
 
     # cost --------------------------------------------------------------------------------------
     def cost(self):
