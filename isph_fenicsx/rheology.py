@@ -167,10 +167,10 @@ class Rheology:
         if self.kind != "cohesive-mu-i":
             raise RheologyError(f"rheology {self.name}: a cohesion curve applies to a cohesive "
                                 f"law only (this one is {self.kind})")
-        pressures = [p for p, _ in self.cohesion_curve]
-        cohesions = [c for _, c in self.cohesion_curve]
-        if not (pressures and all(len(point) == 2 for point in self.cohesion_curve)
-                and all(math.isfinite(v) for v in pressures + cohesions)
+        pairs = all(len(point) == 2 for point in self.cohesion_curve)
+        pressures = [point[0] for point in self.cohesion_curve] if pairs else []
+        cohesions = [point[-1] for point in self.cohesion_curve] if pairs else []
+        if not (pressures and all(math.isfinite(v) for v in pressures + cohesions)
                 and pressures[0] > 0 and all(b > a for a, b in zip(pressures, pressures[1:]))
                 and min(cohesions) >= 0):
             raise RheologyError(f"rheology {self.name}: a cohesion curve needs pressures > 0 in "

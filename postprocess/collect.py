@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from base import run_folder
@@ -71,12 +72,19 @@ def campaign_runs(frame: pd.DataFrame, vary: tuple[str, ...] = ()) -> pd.DataFra
     return select(frame, **{k: v for k, v in STANDARD_SETTINGS.items() if k not in vary})
 
 
+def near_any(values, wanted) -> np.ndarray:
+    """Per value, whether it equals one of ``wanted`` to 1e-9 relative (the float equality of
+    ``select``)."""
+    values, wanted = np.asarray(values, dtype=float), np.asarray(wanted, dtype=float)
+    return (np.abs(values[:, None] - wanted) <= 1e-9 * np.maximum(np.abs(wanted), 1.0)).any(axis=1)
+
+
 def select(frame: pd.DataFrame, **equal) -> pd.DataFrame:
     """Rows whose columns equal the given values (floats compared to 1e-9 relative)."""
     mask = pd.Series(True, index=frame.index)
     for column, value in equal.items():
         if isinstance(value, float):
-            mask &= (frame[column] - value).abs() <= 1e-9 * max(abs(value), 1.0)
+            mask &= near_any(frame[column], [value])
         else:
             mask &= frame[column] == value
     return frame[mask]

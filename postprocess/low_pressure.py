@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -30,8 +31,9 @@ import pandas as pd
 
 from base.figures import save_figure
 from base.provenance import ROOT, require, stop, write_text_with_provenance, write_with_provenance
-from base.run_folder import SUMMARY, RunFolderError
+from base.run_folder import SUMMARY, RunFolderError, folder_of, is_done, steady_profile_nonlinearity
 from base.run_params import read_table
+from postprocess.collect import near_any
 from postprocess.saturation_law import (MOHR_COULOMB_REDUCED_PRESSURE, POINT, campaign_points,
                                         campaign_runs, campaign_stresses,
                                         points_reduced_pressure, wet_increment)
@@ -43,7 +45,8 @@ SHARED_INERTIA = (0.03, 0.1)
 """The inertia numbers run at every stress (the probes at 30 Pa have no I = 0.01)."""
 COLUMNS = ["normal_stress_Pa", "reduced_pressure", "inertia_number", "friction_coefficient",
            "dry_friction_coefficient", "wet_increment", "wet_increment_error", "cohesion_Pa",
-           "cohesion_error_Pa", "rumpf_stress_Pa", "law_cohesion_Pa"]
+           "cohesion_error_Pa", "rumpf_stress_Pa", "packing_fraction", "bridge_coordination",
+           "law_cohesion_Pa"]
 OUT = ROOT / "results" / "cohesion_vs_stress.csv"
 CURVE_OUT = ROOT / "results" / "cohesion_curve.json"
 
@@ -51,7 +54,16 @@ CURVE_OUT = ROOT / "results" / "cohesion_curve.json"
 def missing_probes(runs_dir: Path, probes: list) -> list[str]:
     """The run ids of the probe rows with no finished run under ``runs_dir``."""
     return [row.identifier() for row in probes
-            if not (Path(runs_dir) / row.identifier() / SUMMARY).is_file()]
+            if not is_done(replace(row, out_dir=str(runs_dir)))]
+
+
+def profile_nonlinearities(runs_dir: Path, probes: list) -> dict[str, float]:
+    """Per probe run, its steady profile's nonlinearity (``base.steady_state.
+    profile_nonlinearity``: 0 homogeneous shear, 0.25 all of it in one slip plane); NaN where
+    its profiles.csv, which is not committed, is absent (another machine's run)."""
+    folders = [folder_of(replace(row, out_dir=str(runs_dir))) for row in probes]
+    return {folder.name: steady_profile_nonlinearity(folder, json.loads((folder / SUMMARY).read_text()))
+            for folder in folders}
 
 
 def law_cohesion(law_file: Path, saturation: float) -> float:
@@ -70,10 +82,10 @@ def cohesion_vs_stress(runs_dir: Path, law_file: Path, stresses: list[float]) ->
     points, _ = campaign_points(campaign_runs(runs_dir, stresses))
     increment = wet_increment(points)
     wet = increment[np.isclose(increment.saturation, SATURATION)].merge(
-        points[POINT + ["capillary_force_N"]], on=POINT)
+        points[POINT + ["capillary_force_N", "packing_fraction", "bridge_coordination"]], on=POINT)
     for sigma in stresses:
-        at = wet[np.isclose(wet.normal_stress_Pa, sigma)].inertia_number.to_numpy()
-        lacking = [i for i in SHARED_INERTIA if not np.isclose(at, i).any()]
+        at = wet[near_any(wet.normal_stress_Pa, [sigma])].inertia_number
+        lacking = [i for i, held in zip(SHARED_INERTIA, near_any(SHARED_INERTIA, at)) if not held]
         if lacking:
             raise ValueError(f"no wet and dry pair at S = {SATURATION:g}, sigma = {sigma:g} Pa, "
                              f"I = {', '.join(map('{:g}'.format, lacking))} under {runs_dir}")
@@ -85,7 +97,7 @@ def cohesion_vs_stress(runs_dir: Path, law_file: Path, stresses: list[float]) ->
 
 def shared_means(table: pd.DataFrame) -> pd.DataFrame:
     """Per stress: its reduced pressure and the mean cohesion over ``SHARED_INERTIA``."""
-    shared = table[np.isclose(table.inertia_number.to_numpy()[:, None], SHARED_INERTIA).any(axis=1)]
+    shared = table[near_any(table.inertia_number, SHARED_INERTIA)]
     return shared.groupby("normal_stress_Pa").agg(
         reduced_pressure=("reduced_pressure", "mean"), cohesion_Pa=("cohesion_Pa", "mean")
     ).reset_index()
@@ -152,8 +164,11 @@ def main(argv=None) -> int:
     plot(table)
     write_text_with_provenance(
         json.dumps({"saturation": SATURATION, "inertia_numbers": list(SHARED_INERTIA),
-                    "law_cohesion_Pa": curve[-1][1], "cohesion_curve_Pa": curve}, indent=2) + "\n",
+                    "cohesion_curve_Pa": curve}, indent=2) + "\n",
         CURVE_OUT, {"source": str(OUT.relative_to(ROOT)), "law": str(args.law)})
+    print("low_pressure: profile nonlinearity of the probes (NaN: no profiles.csv here): "
+          + ", ".join(f"{run} {value:.3f}" for run, value in
+                      profile_nonlinearities(args.runs, probes).items()))
     for row in shared_means(table).itertuples():
         print(f"low_pressure: sigma = {row.normal_stress_Pa:g} Pa (P* = {row.reduced_pressure:.2f}): "
               f"c = {row.cohesion_Pa:.0f} Pa, the mean over I = "

@@ -69,7 +69,7 @@ from base.run_folder import RunFolderError
 from base.run_params import read_table
 from postprocess import claims
 from postprocess.cohesion_closure import CohesionClosure, cohesion_curve, fit_closure
-from postprocess.collect import load_summaries, select
+from postprocess.collect import load_summaries, near_any, select
 from postprocess.fits import fit_model, friction_law
 
 RESULTS = ROOT / "results"
@@ -121,7 +121,7 @@ def campaign_runs(runs_dir: Path, stresses: list[float] | None = None) -> pd.Dat
     F_cap where a run was made before its summary recorded them."""
     runs = select(load_summaries(runs_dir), **CAMPAIGN)
     wanted = campaign_stresses() if stresses is None else stresses
-    runs = runs[np.isclose(runs.normal_stress_Pa.to_numpy()[:, None], wanted).any(axis=1)].copy()
+    runs = runs[near_any(runs.normal_stress_Pa, wanted)].copy()
     # the nominal I of the run's table row: a summary may carry it with round-off (0.03 as
     # 0.029999999999999995), which would split one point in two
     runs["inertia_number"] = runs.inertia_number.map(lambda inertia: float(f"{inertia:.6g}"))

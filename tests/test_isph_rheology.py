@@ -154,7 +154,8 @@ def test_a_cohesion_curve_sets_the_yield_stress_by_the_pressure(tmp_path):
     assert cut.viscosity(slow[:1], [-50.0])[0] * slow[0] == pytest.approx(50.0, rel=1e-6)
     assert curved.describe()["cohesion_curve_Pa"] == [[30.0, 100.0], [100.0, 170.0], [500.0, 250.0]]
     assert "cohesion_curve_Pa" not in law.describe()  # as the records made before it say
-    for bad in (((100.0, 1.0), (30.0, 2.0)), ((0.0, 1.0),), ((30.0, -1.0),), ((30.0, np.nan),), ()):
+    for bad in (((100.0, 1.0), (30.0, 2.0)), ((0.0, 1.0),), ((30.0, -1.0),), ((30.0, np.nan),), (),
+                ((30.0, 1.0, 2.0),)):
         with pytest.raises(RheologyError, match="cohesion curve needs"):
             replace(law, cohesion_curve=bad)
     with pytest.raises(RheologyError, match="applies to a cohesive law only"):
